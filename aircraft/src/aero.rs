@@ -42,7 +42,7 @@ impl AirFrame {
     /// `alpha` and bank `bank`. `None` below [`AIRSPEED_MIN`].
     pub fn new(vel: &Vector3<f64>, wind: &Vector3<f64>, alpha: f64, bank: f64) -> Option<Self> {
         let a = WindAxes::new(&(vel - wind))?;
-        Some(Self::build(&a, a.gamma_air(), alpha, bank))
+        Some(Self::from_axes(&a, a.gamma_air(), alpha, bank))
     }
 
     /// As [`AirFrame::new`] but with the pitch attitude ϑ = α + γ_a given instead
@@ -55,10 +55,12 @@ impl AirFrame {
     ) -> Option<Self> {
         let a = WindAxes::new(&(vel - wind))?;
         let gamma_air = a.gamma_air();
-        Some(Self::build(&a, gamma_air, theta - gamma_air, bank))
+        Some(Self::from_axes(&a, gamma_air, theta - gamma_air, bank))
     }
 
-    fn build(a: &WindAxes, gamma_air: f64, alpha: f64, bank: f64) -> Self {
+    /// The frame on the axes `a` with γ_a = `gamma_air` (= `a.gamma_air()`).
+    #[inline]
+    pub(crate) fn from_axes(a: &WindAxes, gamma_air: f64, alpha: f64, bank: f64) -> Self {
         let (e_l, e_x) = a.banked(alpha, bank);
         Self {
             airspeed: a.airspeed,

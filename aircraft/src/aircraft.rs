@@ -41,6 +41,9 @@ pub struct Aircraft {
     theta: f64,
     /// Mechanical energy ½ m v² + m g z at construction [J].
     energy0: f64,
+    /// The air velocity, wind axes and forces of the last [`Self::refresh_derived`]
+    /// (a speed cache: the next step in the same air reuses them bit for bit).
+    last_air: Option<(Vector3<f64>, Option<WindAxes>, AeroForces)>,
 }
 
 impl Aircraft {
@@ -184,6 +187,7 @@ impl Aircraft {
             },
             params,
             autopilot,
+            last_air: None,
         };
         a.energy0 = a.energy();
         a.refresh_derived(wind);
@@ -226,9 +230,41 @@ impl Aircraft {
 
     /// Lift and drag at the current state in air moving at `wind`.
     pub fn aero(&self, wind: &Vector3<f64>) -> AeroForces {
-        match AirFrame::from_theta(&self.state.vel, wind, self.theta, self.state.bank) {
-            Some(f) => AeroForces::new(&self.params, f),
-            None => AeroForces::zero(self.theta, self.state.bank),
+        self.aero_axes(wind).0
+    }
+
+    /// [`Self::aero`] and the wind axes it used (`None` below [`AIRSPEED_MIN`]).
+    /// In the air of the last refresh (bit-equal `wind`, same velocity) the axes
+    /// and γ_a are those computed then, and the forces too when α = ϑ − γ_a
+    /// rounds back to the same α: the same numbers as computing them anew.
+    fn aero_axes(&self, wind: &Vector3<f64>) -> (AeroForces, Option<WindAxes>) {
+        if let Some((w, axes, a)) = &self.last_air {
+            if w.iter()
+                .zip(wind.iter())
+                .all(|(a, b)| a.to_bits() == b.to_bits())
+            {
+                return match axes {
+                    Some(ax) => {
+                        let g = a.frame.gamma_air;
+                        let alpha = self.theta - g;
+                        if alpha == a.frame.alpha {
+                            (*a, Some(*ax))
+                        } else {
+                            let f = AirFrame::from_axes(ax, g, alpha, self.state.bank);
+                            (AeroForces::new(&self.params, f), Some(*ax))
+                        }
+                    }
+                    None => (AeroForces::zero(self.theta, self.state.bank), None),
+                };
+            }
+        }
+        match WindAxes::new(&(self.state.vel - wind)) {
+            Some(ax) => {
+                let g = ax.gamma_air();
+                let f = AirFrame::from_axes(&ax, g, self.theta - g, self.state.bank);
+                (AeroForces::new(&self.params, f), Some(ax))
+            }
+            None => (AeroForces::zero(self.theta, self.state.bank), None),
         }
     }
 
@@ -261,7 +297,7 @@ impl Aircraft {
         check_vec("f_ext", f_ext, F_EXT_MAX)?;
         let p = &self.params;
         let s = &self.state;
-        let aero = self.aero(wind);
+        let (aero, axes) = self.aero_axes(wind);
         let guidance0 = self.guidance;
         let cmd =
             self.guidance
@@ -270,7 +306,17 @@ impl Aircraft {
         // relative wind's direction (ϑ is continuous), then the RK4 carries α.
         let y0 = self.pack(aero.frame.alpha);
         let r = Rates::new(p);
-        let k1 = deriv(p, &r, &y0, &cmd, wind, f_ext);
+        // the first stage at the step's start: the axes and banked directions of
+        // `aero` (the same inputs: velocity, air, α, bank)
+        let f0 = &aero.frame;
+        let k1 = deriv_at(
+            p,
+            &r,
+            &y0,
+            &cmd,
+            f_ext,
+            axes.as_ref().map(|ax| (ax, (f0.e_l, f0.e_x))),
+        );
         let k2 = deriv(p, &r, &(y0 + k1 * (0.5 * dt)), &cmd, wind, f_ext);
         let k3 = deriv(p, &r, &(y0 + k2 * (0.5 * dt)), &cmd, wind, f_ext);
         let k4 = deriv(p, &r, &(y0 + k3 * dt), &cmd, wind, f_ext);
@@ -334,7 +380,16 @@ impl Aircraft {
     /// α, bank and thrust in air moving at `wind`.
     fn refresh_derived(&mut self, wind: &Vector3<f64>) {
         let s = &self.state;
-        let a = AeroForces::at(&self.params, &s.vel, wind, s.alpha, s.bank);
+        // as AeroForces::at, keeping the axes
+        let axes = WindAxes::new(&(s.vel - wind));
+        let a = match &axes {
+            Some(ax) => AeroForces::new(
+                &self.params,
+                AirFrame::from_axes(ax, ax.gamma_air(), s.alpha, s.bank),
+            ),
+            None => AeroForces::zero(s.alpha, s.bank),
+        };
+        self.last_air = Some((*wind, axes, a));
         let s = &mut self.state;
         let f = a.frame;
         self.theta = f.alpha + f.gamma_air;
@@ -363,11 +418,30 @@ fn deriv(
     f_ext: &Vector3<f64>,
 ) -> Y {
     let vel = Vector3::new(y[3], y[4], y[5]);
-    let (alpha, bank, thrust) = (y[6], y[7], y[8]);
     let axes = WindAxes::new(&(vel - wind));
+    let banked = axes.as_ref().map(|ax| (ax, ax.banked(y[6], y[7])));
+    deriv_at(p, k, y, cmd, f_ext, banked)
+}
+
+/// The banked lift and thrust directions (e_l, e_x) of [`WindAxes::banked`].
+type Banked = (Vector3<f64>, Vector3<f64>);
+
+/// [`deriv`] with the wind axes of `y`'s air-relative velocity and the banked
+/// lift and thrust directions (e_l, e_x) at `y`'s α and bank given (`None`
+/// below [`AIRSPEED_MIN`]).
+#[inline]
+fn deriv_at(
+    p: &AircraftParams,
+    k: &Rates,
+    y: &Y,
+    cmd: &Commands,
+    f_ext: &Vector3<f64>,
+    axes: Option<(&WindAxes, Banked)>,
+) -> Y {
+    let vel = Vector3::new(y[3], y[4], y[5]);
+    let (alpha, bank, thrust) = (y[6], y[7], y[8]);
     let (lift, drag, t_vec) = match &axes {
-        Some(ax) => {
-            let (e_l, e_x) = ax.banked(alpha, bank);
+        Some((ax, (e_l, e_x))) => {
             let qs = k.half_rho_s * ax.airspeed * ax.airspeed;
             let c_l = p.c_l(alpha);
             (e_l * (qs * c_l), ax.e_v * (-qs * p.c_d(c_l)), e_x * thrust)
@@ -378,7 +452,7 @@ fn deriv(
     f.z -= k.weight;
     let acc = f * k.inv_m;
     let gamma_dot = match &axes {
-        Some(ax) if ax.cos_gamma > 1e-6 => {
+        Some((ax, _)) if ax.cos_gamma > 1e-6 => {
             (acc.z - acc.dot(&ax.e_v) * ax.e_v.z) / (ax.airspeed * ax.cos_gamma)
         }
         _ => 0.0,

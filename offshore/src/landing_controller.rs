@@ -82,24 +82,37 @@ pub const MAX_CONTROL_STEP_S: f64 = 1.0;
 /// `h` finite in (0, [`MAX_CONTROL_STEP_S`]] (NaN, negative or huge steps
 /// are refused before they reach the actuators or the deck sampler; review
 /// 3, finding 5).
+#[inline]
 fn check_step(h: f64) -> Result<(), OffshoreError> {
     if h.is_finite() && h > 0.0 && h <= MAX_CONTROL_STEP_S {
         Ok(())
     } else {
-        Err(OffshoreError::input(
-            "h",
-            h,
-            &format!("(0, {MAX_CONTROL_STEP_S}] s"),
-        ))
+        Err(bad_step(h))
     }
 }
 
+#[cold]
+#[inline(never)]
+fn bad_step(h: f64) -> OffshoreError {
+    OffshoreError::input("h", h, &format!("(0, {MAX_CONTROL_STEP_S}] s"))
+}
+
 /// Every component finite, else an input error naming `field`.
+#[cold]
+#[inline(never)]
 fn finite_input(field: &str, v: &[f64]) -> Result<(), OffshoreError> {
     match v.iter().find(|x| !x.is_finite()) {
         None => Ok(()),
         Some(x) => Err(OffshoreError::input(field, x, "finite")),
     }
+}
+
+/// Every component finite (branch-free: x·0 is 0 for finite x, NaN for ±∞
+/// and NaN, so the sum is 0 only when all are finite); the fast path of the
+/// checks above, [`finite_input`] names the field when it fails.
+#[inline]
+fn all_finite<const N: usize>(v: &[f64; N]) -> bool {
+    v.iter().fold(0.0, |s, x| s + x * 0.0) == 0.0
 }
 
 /// How long after a wave-off the climb-away clearance is watched [s] (assumed:
@@ -179,7 +192,12 @@ pub struct NavFix {
 
 impl NavFix {
     /// Every component finite.
+    #[inline]
     pub fn check(&self) -> Result<(), OffshoreError> {
+        let (p, v) = (&self.pos, &self.vel);
+        if all_finite(&[p.x, p.y, p.z, v.x, v.y, v.z, self.yaw, self.t_sample]) {
+            return Ok(());
+        }
         finite_input("fix.pos", self.pos.as_slice())?;
         finite_input("fix.vel", self.vel.as_slice())?;
         finite_input("fix.yaw", &[self.yaw, self.t_sample])
@@ -220,7 +238,14 @@ pub struct AircraftSample {
 impl AircraftSample {
     /// Every component finite (a NaN would make the margins NaN, which never
     /// count as failing).
+    #[inline]
     pub fn check(&self) -> Result<(), OffshoreError> {
+        let (p, v) = (&self.pos, &self.vel);
+        if all_finite(&[
+            p.x, p.y, p.z, v.x, v.y, v.z, self.roll, self.pitch, self.yaw,
+        ]) {
+            return Ok(());
+        }
         finite_input("aircraft.pos", self.pos.as_slice())?;
         finite_input("aircraft.vel", self.vel.as_slice())?;
         finite_input("aircraft.attitude", &[self.roll, self.pitch, self.yaw])
