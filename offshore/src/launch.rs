@@ -35,8 +35,11 @@ use crate::landing::Platform;
 use crate::record::{Outcome, TracePhase, TraceRow};
 use crate::scenario::{ApproachSetup, Coupling, Seeds};
 
-/// Everything one take-off needs besides its seed.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+/// Everything one take-off needs besides its seed. Read back by
+/// [`crate::replay`] as [`crate::LandingInputs`] is (missing fields take
+/// their defaults, unknown fields are errors, then [`LaunchInputs::validate`]).
+#[derive(Clone, Debug, PartialEq, Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct LaunchInputs {
     /// Carriage + BLLS parameters (Tables 4–7).
     pub params: elektrail_model::Parameters,

@@ -16,7 +16,8 @@
 //! [`landing`] (the landing: aircraft + controller), [`landing_controller`]
 //! (the steppable carriage side: release, carriage, actuators, capture
 //! judgement, wave-off; ElektRail.fmu's landing mode calls it too), [`launch`] (take-off on the moving deck),
-//! [`rail`] (the carriage alone on a moving rail: `elektrail run`).
+//! [`rail`] (the carriage alone on a moving rail: `elektrail run`),
+//! [`replay`] (a record's seed and inputs read back).
 //! Models, assumptions and limits: docs/offshore-landing.md.
 
 pub mod approach;
@@ -31,6 +32,7 @@ pub mod landing_controller;
 pub mod launch;
 pub mod rail;
 pub mod record;
+pub mod replay;
 pub mod scenario;
 pub mod sync;
 
@@ -40,4 +42,5 @@ pub use interface::{Actuator, InterfaceConfig};
 pub use landing::{land, land_with_trace};
 pub use launch::{launch, launch_with_trace, LaunchInputs, LaunchRecord};
 pub use record::{LandingRecord, Outcome, TracePhase, TraceRow};
+pub use replay::{Replay, ReplayError};
 pub use scenario::{ApproachSetup, Coupling, LandingInputs, Seeds, TetherAnchor};

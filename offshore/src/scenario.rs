@@ -172,8 +172,17 @@ impl Coupling {
 
 /// Everything one landing needs besides its seed. `Default` = the paper's
 /// system on fixed ground in calm air, the slack tether, ideal-ish navigation.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(deny_unknown_fields)]
+///
+/// Serialised in every record (`inputs`) and read back by
+/// [`crate::replay`]: a field missing from the input takes its `Default`
+/// value (a record written before a field was added replays as it ran if the
+/// new field's default is the old behaviour), an unknown field is an error;
+/// the types with constructor invariants (spectra, spreading, RAO tables,
+/// the platform configuration) are checked by their constructors on the way
+/// in, the rest by [`LandingInputs::validate`] (the check [`crate::land`]
+/// makes).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct LandingInputs {
     /// Carriage + BLLS parameters (Tables 4–7).
     pub params: Parameters,

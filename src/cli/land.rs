@@ -3,13 +3,15 @@
 //! `result: success` or `result: failed (<first failed criterion>)`, then
 //! the margins; exit 1 when the landing failed.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use elektrail_aircraft::{DrydenConfig, Shear, TetherLaw, WindConfig};
+use elektrail_offshore::replay::{self, ReplayInputs};
 use elektrail_offshore::{land_with_trace, LandingInputs, LandingRecord, Tolerances, TraceRow};
 use serde_json::json;
+use wave_motion::PlatformMotionConfig;
 
-use super::sea::SeaArgs;
+use super::sea::{SeaArgs, SEA_SCENARIO_ARGS};
 use super::verdict::{CliError, Verdict};
 use crate::output::{self, OutputPath};
 use crate::plot::{Marker, Panel, Series};
@@ -78,8 +80,47 @@ impl WindArgs {
     }
 }
 
+/// The wind options ([`WindArgs`]): scenario options that conflict with `--inputs`.
+pub const WIND_SCENARIO_ARGS: [&str; 6] = [
+    "headwind",
+    "wind",
+    "wind_from",
+    "turbulence",
+    "sigma_w",
+    "shear_exponent",
+];
+
+/// `own` + the wind and sea options: every option that sets a scenario, so
+/// conflicts with `--inputs` (all but `--seed` and the output options).
+pub fn scenario_args(own: &[&'static str]) -> Vec<&'static str> {
+    own.iter()
+        .chain(&WIND_SCENARIO_ARGS)
+        .chain(&SEA_SCENARIO_ARGS)
+        .copied()
+        .collect()
+}
+
+/// `land`'s own scenario options.
+const LAND_ARGS: [&str; 7] = [
+    "params",
+    "tolerances",
+    "tol_scale",
+    "tether_tension",
+    "approach_distance",
+    "rail_length",
+    "t_sea_start",
+];
+
 #[derive(clap::Args, Debug)]
 pub struct LandArgs {
+    /// Replay a landing: a record JSON as `--record` writes it (its `seed`
+    /// and `inputs`; the results in it are not read) or a bare inputs object
+    /// with `--seed` (`-` = stdin). Writes the same outputs as a normal run:
+    /// the record of a replayed record is byte-identical. Not with the
+    /// scenario options (the file has the scenario); `--seed` overrides the
+    /// record's seed.
+    #[arg(long, value_name = "FILE", conflicts_with_all = scenario_args(&LAND_ARGS))]
+    pub inputs: Option<PathBuf>,
     /// Parameter overrides (TOML); defaults are the paper's Tables 4–7 (`elektrail params`).
     #[arg(long)]
     pub params: Option<PathBuf>,
@@ -245,6 +286,46 @@ pub(crate) fn positive(name: &str, v: Option<f64>) -> Result<Option<f64>, CliErr
     }
 }
 
+/// `--inputs FILE` (`-` = stdin) read back through
+/// [`elektrail_offshore::replay`]: the inputs, the seed (`--seed`, else the
+/// record's) and the sea's validity warnings (the rule of every sea option,
+/// [`super::sea::validity_warnings`]; printed to stderr). A bad file is a
+/// usage error naming the file and the field path.
+pub fn replay_inputs<I: ReplayInputs>(
+    file: &Path,
+    seed: Option<u64>,
+    sea: impl Fn(&I) -> Option<&PlatformMotionConfig>,
+) -> Result<(I, u64, Vec<String>), CliError> {
+    let stdin = file.as_os_str() == "-";
+    let name = if stdin {
+        "stdin".to_string()
+    } else {
+        file.display().to_string()
+    };
+    let text = if stdin {
+        std::io::read_to_string(std::io::stdin())
+    } else {
+        std::fs::read_to_string(file)
+    }
+    .map_err(|e| CliError::usage(format!("--inputs {name}: {e}")))?;
+    let r = replay::from_json::<I>(&text)
+        .map_err(|e| CliError::usage(format!("--inputs {name}: {e}")))?;
+    let seed = seed.or(r.seed).ok_or_else(|| {
+        CliError::usage(format!(
+            "--inputs {name}: a bare inputs object has no seed: add --seed N"
+        ))
+    })?;
+    let warnings = match sea(&r.inputs) {
+        Some(c) => super::sea::validity_warnings(c)
+            .map_err(|e| CliError::usage(format!("--inputs {name}: {}", e.message)))?,
+        None => Vec::new(),
+    };
+    for w in &warnings {
+        eprintln!("warning: {w}");
+    }
+    Ok((r.inputs, seed, warnings))
+}
+
 /// The landing inputs from the arguments (what `elektrail land` computes).
 pub fn inputs(a: &LandArgs) -> Result<(LandingInputs, u64, Vec<String>), CliError> {
     let mut i = LandingInputs {
@@ -281,7 +362,10 @@ pub fn inputs(a: &LandArgs) -> Result<(LandingInputs, u64, Vec<String>), CliErro
 
 pub fn run(a: &LandArgs) -> Result<Verdict, CliError> {
     let paths = a.outputs.paths()?;
-    let (inp, seed, warnings) = inputs(a)?;
+    let (inp, seed, warnings) = match &a.inputs {
+        Some(f) => replay_inputs::<LandingInputs>(f, a.sea.seed, |i| i.sea.as_ref())?,
+        None => inputs(a)?,
+    };
     let (r, trace) = land_with_trace(&inp, seed).map_err(|e| CliError::usage(e.to_string()))?;
     let ok = r.result == elektrail_offshore::Outcome::Success;
     for line in summary(ok, r.first_failed.as_deref(), &r.margins).lines() {
@@ -423,4 +507,47 @@ fn plot(o: &OutputPath, r: &LandingRecord, trace: &[TraceRow]) -> Result<(), Cli
         }
     );
     crate::plot::draw_shaded(o, &title, &panels, 2, window)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every option of `cmd` but `--inputs`, `--seed` and the outputs sets the
+    /// scenario: it must be in the `--inputs` conflict list (a new scenario
+    /// flag that is not would be silently ignored by a replay).
+    fn every_scenario_option_conflicts_with_inputs(cmd: clap::Command) {
+        let inputs = cmd
+            .get_arguments()
+            .find(|a| a.get_id() == "inputs")
+            .expect("--inputs");
+        let conflicts: Vec<String> = cmd
+            .get_arguments()
+            .filter(|a| {
+                cmd.get_arg_conflicts_with(inputs)
+                    .iter()
+                    .any(|c| c.get_id() == a.get_id())
+            })
+            .map(|a| a.get_id().to_string())
+            .collect();
+        for a in cmd.get_arguments() {
+            let id = a.get_id().as_str();
+            if ["inputs", "seed", "out", "record", "plot", "json", "help"].contains(&id) {
+                assert!(!conflicts.iter().any(|c| c == id), "{id} conflicts");
+            } else {
+                assert!(conflicts.iter().any(|c| c == id), "{id} not in conflicts");
+            }
+        }
+    }
+
+    #[test]
+    fn scenario_options_conflict_with_inputs() {
+        use clap::Args;
+        let land = LandArgs::augment_args(clap::Command::new("land"));
+        land.clone().debug_assert();
+        every_scenario_option_conflicts_with_inputs(land);
+        let launch = super::super::launch::LaunchArgs::augment_args(clap::Command::new("launch"));
+        launch.clone().debug_assert();
+        every_scenario_option_conflicts_with_inputs(launch);
+    }
 }

@@ -7,15 +7,25 @@ use std::path::PathBuf;
 use elektrail_offshore::{launch_with_trace, LaunchInputs, LaunchRecord, TraceRow};
 use serde_json::json;
 
-use super::land::{result_verdict, summary, write_outputs, RecordOutputs, WindArgs};
+use super::land::{
+    replay_inputs, result_verdict, scenario_args, summary, write_outputs, RecordOutputs, WindArgs,
+};
 use super::sea::SeaArgs;
 use super::verdict::{CliError, Verdict};
 use crate::output::{self, OutputPath};
 use crate::plot::{Marker, Panel, Series};
 use crate::say;
 
+/// `launch`'s own scenario options.
+const LAUNCH_ARGS: [&str; 5] = ["params", "x_br_i", "rail_length", "t_sea_start", "climb"];
+
 #[derive(clap::Args, Debug)]
 pub struct LaunchArgs {
+    /// Replay a take-off: a record JSON as `--record` writes it (its `seed`
+    /// and `inputs`) or a bare inputs object with `--seed` (`-` = stdin), as
+    /// `elektrail land --inputs`. Not with the scenario options.
+    #[arg(long, value_name = "FILE", conflicts_with_all = scenario_args(&LAUNCH_ARGS))]
+    pub inputs: Option<PathBuf>,
     /// Parameter overrides (TOML); defaults are the paper's Tables 4–7 (`elektrail params`).
     #[arg(long)]
     pub params: Option<PathBuf>,
@@ -64,7 +74,10 @@ pub fn inputs(a: &LaunchArgs) -> Result<(LaunchInputs, u64, Vec<String>), CliErr
 
 pub fn run(a: &LaunchArgs) -> Result<Verdict, CliError> {
     let paths = a.outputs.paths()?;
-    let (inp, seed, warnings) = inputs(a)?;
+    let (inp, seed, warnings) = match &a.inputs {
+        Some(f) => replay_inputs::<LaunchInputs>(f, a.sea.seed, |i| i.sea.as_ref())?,
+        None => inputs(a)?,
+    };
     let (r, trace) = launch_with_trace(&inp, seed).map_err(|e| CliError::usage(e.to_string()))?;
     let ok = r.result == elektrail_offshore::Outcome::Success;
     for line in summary(ok, r.first_failed.as_deref(), &r.margins).lines() {

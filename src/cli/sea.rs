@@ -334,13 +334,7 @@ impl SeaArgs {
         let Some(config) = self.config()? else {
             return Ok(None);
         };
-        let mut warnings = Vec::new();
-        for f in validity::check(&config) {
-            match f.severity {
-                Severity::Error => return Err(CliError::usage(f.message)),
-                Severity::Warning => warnings.push(f.message),
-            }
-        }
+        let warnings = validity_warnings(&config)?;
         Ok(Some((config, warnings)))
     }
 
@@ -432,6 +426,43 @@ impl SeaArgs {
         }))
     }
 }
+
+/// The validity rule every command taking a sea applies
+/// ([`validity::check`]): an error (breaking steepness, roll/pitch beyond
+/// the small-angle model) is returned, the warnings are returned (not
+/// printed). `land --inputs` / `launch --inputs` apply it to the file's sea.
+pub fn validity_warnings(config: &PlatformMotionConfig) -> Result<Vec<String>, CliError> {
+    let mut warnings = Vec::new();
+    for f in validity::check(config) {
+        match f.severity {
+            Severity::Error => return Err(CliError::usage(f.message)),
+            Severity::Warning => warnings.push(f.message),
+        }
+    }
+    Ok(warnings)
+}
+
+/// The options that set the sea state (all of [`SeaArgs`] but `--seed`):
+/// with `land --inputs` / `launch --inputs` they conflict (the file has the sea).
+pub const SEA_SCENARIO_ARGS: [&str; 17] = [
+    "hs",
+    "tp",
+    "gamma",
+    "spectrum_csv",
+    "wave_heading",
+    "spreading",
+    "platform",
+    "hydro_json",
+    "viscous_damping",
+    "rao_csv",
+    "rao_mirror",
+    "components",
+    "rayleigh",
+    "rail_x",
+    "rail_y",
+    "rail_z",
+    "rail_heading",
+];
 
 impl Sea {
     /// Hs [m] (4√m₀ of the spectrum) and Tp [s] (its peak).

@@ -32,7 +32,8 @@ use crate::error::{check, Result};
 use crate::fmath;
 
 /// Where the rail is and which way it points.
-#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct RailConfig {
     /// Rail reference point x in body axes [m] (forward of the motion reference point).
     pub x_m: f64,

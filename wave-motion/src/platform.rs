@@ -215,8 +215,11 @@ impl FromStr for PlatformPreset {
     }
 }
 
-/// Everything [`PlatformMotion::new`] needs.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+/// Everything [`PlatformMotion::new`] needs. Deserialised with
+/// [`PlatformMotionConfig::validate`] (the checks [`PlatformMotion::new`]
+/// makes before it synthesises), unknown fields rejected.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "PlatformMotionConfigFields")]
 pub struct PlatformMotionConfig {
     /// Sea state.
     pub sea: SeaState,
@@ -231,7 +234,54 @@ pub struct PlatformMotionConfig {
     pub rail: RailConfig,
 }
 
+/// The serialised fields of a [`PlatformMotionConfig`], before validation.
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PlatformMotionConfigFields {
+    sea: SeaState,
+    synthesis: SynthesisConfig,
+    response: ResponseModel,
+    platform_heading_rad: f64,
+    rail: RailConfig,
+}
+
+impl TryFrom<PlatformMotionConfigFields> for PlatformMotionConfig {
+    type Error = crate::WaveError;
+    fn try_from(f: PlatformMotionConfigFields) -> Result<Self> {
+        let c = Self {
+            sea: f.sea,
+            synthesis: f.synthesis,
+            response: f.response,
+            platform_heading_rad: f.platform_heading_rad,
+            rail: f.rail,
+        };
+        c.validate()?;
+        Ok(c)
+    }
+}
+
 impl PlatformMotionConfig {
+    /// Check everything that does not need the synthesis (the spectrum's
+    /// energy in the band is checked when the sea is synthesised): the rail,
+    /// the headings, a parametric response's modes, the synthesis settings,
+    /// an explicit frequency band. [`PlatformMotion::new`] calls it; errors
+    /// name the field and the allowed range.
+    pub fn validate(&self) -> Result<()> {
+        self.rail.validate()?;
+        check(
+            "platform_heading_rad",
+            self.platform_heading_rad,
+            "finite platform_heading_rad",
+            true,
+        )?;
+        if let ResponseModel::Parametric(p) = &self.response {
+            p.validate()?;
+        }
+        crate::synthesis::check_config(&self.synthesis)?;
+        crate::synthesis::check_sea(&self.sea, &self.synthesis)?;
+        Ok(())
+    }
+
     /// A preset platform in a long-crested JONSWAP sea (DNV γ) travelling along
     /// the platform x axis, rail at the reference point along x.
     pub fn preset(hs: f64, tp: f64, preset: PlatformPreset, seed: u64) -> Result<Self> {
@@ -288,16 +338,7 @@ impl PlatformMotion {
     }
 
     fn build(config: PlatformMotionConfig, grid: Option<&EnergyGrid>) -> Result<Self> {
-        config.rail.validate()?;
-        check(
-            "platform_heading_rad",
-            config.platform_heading_rad,
-            "finite platform_heading_rad",
-            true,
-        )?;
-        if let ResponseModel::Parametric(p) = &config.response {
-            p.validate()?;
-        }
+        config.validate()?;
         let field = match grid {
             Some(g) => WaveField::synthesise_on(&config.sea, &config.synthesis, g)?,
             None => WaveField::synthesise(&config.sea, &config.synthesis)?,

@@ -21,7 +21,9 @@ use crate::fmath;
 pub const G: f64 = 9.806_65;
 
 /// Rigid-body degree of freedom.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
+)]
 pub enum Dof {
     /// Translation along x [m].
     Surge = 0,
@@ -78,12 +80,30 @@ impl Dof {
 /// interior heading spacing (a table over 0…π of a port–starboard symmetric
 /// body needs [`RaoSet::mirrored`]); a full circle listing both h and h + 2π
 /// is accepted when the two rows agree (the duplicate is dropped).
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+///
+/// Deserialised through [`RaoTable::new`] (the same grid checks as a CSV).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "RaoTableFields")]
 pub struct RaoTable {
     omega: Vec<f64>,
     heading: Vec<f64>,
     /// values[h * omega.len() + w]
     values: Vec<Complex>,
+}
+
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RaoTableFields {
+    omega: Vec<f64>,
+    heading: Vec<f64>,
+    values: Vec<Complex>,
+}
+
+impl TryFrom<RaoTableFields> for RaoTable {
+    type Error = WaveError;
+    fn try_from(f: RaoTableFields) -> Result<Self> {
+        Self::new(f.omega, f.heading, f.values)
+    }
 }
 
 impl RaoTable {
@@ -299,6 +319,26 @@ impl serde::Serialize for RaoSet {
         let mut st = s.serialize_struct("RaoSet", 1)?;
         st.serialize_field("tables", &tables)?;
         st.end()
+    }
+}
+
+/// `{"tables": [six entries, surge … yaw, each a table or null]}`, each
+/// table through [`RaoTable::new`].
+impl<'de> serde::Deserialize<'de> for RaoSet {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        #[derive(serde::Deserialize)]
+        #[serde(deny_unknown_fields)]
+        struct Fields {
+            tables: [Option<RaoTable>; 6],
+        }
+        let f = Fields::deserialize(d)?;
+        let mut set = RaoSet::new();
+        for (dof, t) in Dof::ALL.into_iter().zip(f.tables) {
+            if let Some(t) = t {
+                set.insert(dof, t);
+            }
+        }
+        Ok(set)
     }
 }
 
@@ -668,7 +708,8 @@ fn degree_hint(headings: &[f64]) -> String {
 /// factor is real, so it changes only the amplitude (and the sign) of H.
 /// Diffraction and radiation are not in this factor; they enter only through
 /// ζ. See [`box_heave_factor`] and [`box_slope_factor`].
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct ParametricMode {
     /// Undamped natural period Tn [s] (> 0).
     pub natural_period_s: f64,
@@ -781,7 +822,8 @@ impl ParametricMode {
 
 /// A parametric platform: optional surge, sway, heave, roll and pitch modes
 /// (yaw is not modelled).
-#[derive(Debug, Clone, PartialEq, Default, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct ParametricPlatform {
     /// Surge mode (compliant mooring; see [`ParametricMode`]).
     pub surge: Option<ParametricMode>,
@@ -823,7 +865,7 @@ impl ParametricPlatform {
 
 /// How the platform responds to waves.
 #[allow(clippy::large_enum_variant)] // built once per PlatformMotion
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum ResponseModel {
     /// Parametric mass–spring–damper modes (presets in [`crate::PlatformPreset`]).
     Parametric(ParametricPlatform),

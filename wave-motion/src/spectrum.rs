@@ -43,7 +43,7 @@ pub fn dnv_gamma(hs: f64, tp: f64) -> Result<f64> {
 }
 
 /// How a JONSWAP spectrum is normalised.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub enum Normalisation {
     /// DNV-RP-C205 §3.5.5.3: multiply by `A_γ = 1 − 0.287 ln γ` (approximate; error
     /// in Hs within ±1 % for 1 ≤ γ ≤ 7 (−0.9 % at γ = 7) but −3.5 % at γ = 10:
@@ -56,7 +56,14 @@ pub enum Normalisation {
 }
 
 /// JONSWAP spectrum (Pierson–Moskowitz when γ = 1), DNV-RP-C205 eq. (3.5.5.2).
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+///
+/// Deserialised through the constructors ([`Jonswap::with_gamma`],
+/// [`Jonswap::with_sigma`], [`Jonswap::with_normalisation`]): the same range
+/// checks, and the derived `scale` is recomputed (a `scale` in the input must
+/// equal it bit for bit, else the input is rejected: it was written by a
+/// different model and would not reproduce).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "JonswapFields")]
 pub struct Jonswap {
     hs: f64,
     tp: f64,
@@ -66,6 +73,49 @@ pub struct Jonswap {
     /// Overall factor: `A_γ`, or `A_γ` times the exact-Hs correction.
     scale: f64,
     normalisation: Normalisation,
+}
+
+/// The serialised fields of a [`Jonswap`], before the constructors' checks.
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct JonswapFields {
+    hs: f64,
+    tp: f64,
+    gamma: f64,
+    #[serde(default = "default_sigma_a")]
+    sigma_a: f64,
+    #[serde(default = "default_sigma_b")]
+    sigma_b: f64,
+    #[serde(default)]
+    scale: Option<f64>,
+    #[serde(default)]
+    normalisation: Normalisation,
+}
+
+fn default_sigma_a() -> f64 {
+    0.07
+}
+fn default_sigma_b() -> f64 {
+    0.09
+}
+
+impl TryFrom<JonswapFields> for Jonswap {
+    type Error = WaveError;
+    fn try_from(f: JonswapFields) -> Result<Self> {
+        let j = Self::with_gamma(f.hs, f.tp, f.gamma)?
+            .with_sigma(f.sigma_a, f.sigma_b)?
+            .with_normalisation(f.normalisation);
+        match f.scale {
+            Some(s) if s.to_bits() != j.scale.to_bits() => Err(WaveError::Table {
+                source_name: "JONSWAP spectrum".into(),
+                message: format!(
+                    "scale = {s} but gamma, sigma_a/b and the normalisation give {} (scale is derived, not an input; omit it)",
+                    j.scale
+                ),
+            }),
+            _ => Ok(j),
+        }
+    }
 }
 
 impl Jonswap {
@@ -187,11 +237,26 @@ impl Jonswap {
 }
 
 /// A user spectrum tabulated at increasing ω, linearly interpolated, zero
-/// outside the table.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+/// outside the table. Deserialised through [`TabulatedSpectrum::new`].
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "TabulatedFields")]
 pub struct TabulatedSpectrum {
     omega: Vec<f64>,
     s: Vec<f64>,
+}
+
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TabulatedFields {
+    omega: Vec<f64>,
+    s: Vec<f64>,
+}
+
+impl TryFrom<TabulatedFields> for TabulatedSpectrum {
+    type Error = WaveError;
+    fn try_from(f: TabulatedFields) -> Result<Self> {
+        Self::new(f.omega, f.s)
+    }
 }
 
 impl TabulatedSpectrum {
@@ -272,7 +337,7 @@ impl TabulatedSpectrum {
 }
 
 /// A wave spectrum: parametric (DNV) or tabulated.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Spectrum {
     /// JONSWAP / Pierson–Moskowitz (DNV-RP-C205 §3.5.5).
     Jonswap(Jonswap),

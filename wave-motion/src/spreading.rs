@@ -16,7 +16,10 @@ use crate::fmath;
 const GRID: usize = 4096;
 
 /// cos-2s spreading about a mean direction (set on [`crate::SeaState`]).
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+/// Serialised as its exponent `{"s": …}`; deserialised through
+/// [`CosineSpreading::new`] (range check, CDF rebuilt).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "SpreadingFields")]
 pub struct CosineSpreading {
     s: f64,
     /// CDF of Δθ on a uniform grid over [−π, π].
@@ -24,6 +27,19 @@ pub struct CosineSpreading {
     cdf: Vec<f64>,
     #[serde(skip)]
     norm: f64,
+}
+
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SpreadingFields {
+    s: f64,
+}
+
+impl TryFrom<SpreadingFields> for CosineSpreading {
+    type Error = crate::WaveError;
+    fn try_from(f: SpreadingFields) -> Result<Self> {
+        Self::new(f.s)
+    }
 }
 
 impl CosineSpreading {

@@ -47,7 +47,8 @@ use crate::spectrum::Spectrum;
 use crate::spreading::CosineSpreading;
 
 /// A sea state: spectrum, mean propagation direction and optional spreading.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SeaState {
     /// Point spectrum S(ω).
     pub spectrum: Spectrum,
@@ -70,7 +71,7 @@ impl SeaState {
 }
 
 /// Choice of component frequency within each equal-energy bin.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub enum FrequencyMode {
     /// Uniformly random in energy within the bin (non-repeating record).
     #[default]
@@ -80,7 +81,8 @@ pub enum FrequencyMode {
 }
 
 /// Discretisation and RNG settings.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SynthesisConfig {
     /// Number of wave components N (1 … 100 000). Default 200.
     pub n_components: usize,
@@ -156,7 +158,7 @@ fn rng_stream(seed: u64, stream: u64) -> ChaCha8Rng {
     r
 }
 
-fn check_config(cfg: &SynthesisConfig) -> Result<()> {
+pub(crate) fn check_config(cfg: &SynthesisConfig) -> Result<()> {
     let n = cfg.n_components;
     check(
         "n_components",
@@ -257,25 +259,32 @@ fn bins(cum: &[f64], m0: f64, n: usize, lambda: f64) -> Vec<Bin> {
         .collect()
 }
 
+/// The sea's mean direction and the synthesis band of `cfg`: the band
+/// [ω_lo, ω_hi] of the synthesis (validated).
+pub(crate) fn check_sea(sea: &SeaState, cfg: &SynthesisConfig) -> Result<(f64, f64)> {
+    check(
+        "mean_direction_rad",
+        sea.mean_direction_rad,
+        "finite mean_direction_rad",
+        true,
+    )?;
+    let (lo, hi) = cfg
+        .omega_range
+        .unwrap_or_else(|| sea.spectrum.omega_range());
+    check(
+        "omega_min",
+        lo,
+        "0 <= omega_min < omega_max",
+        lo >= 0.0 && lo < hi,
+    )?;
+    check("omega_max", hi, "omega_max > omega_min, finite", hi > lo)?;
+    Ok((lo, hi))
+}
+
 impl EnergyGrid {
     /// Grid of `sea` over the band of `cfg` (validates the band and the energy).
     pub fn new(sea: &SeaState, cfg: &SynthesisConfig) -> Result<Self> {
-        check(
-            "mean_direction_rad",
-            sea.mean_direction_rad,
-            "finite mean_direction_rad",
-            true,
-        )?;
-        let (lo, hi) = cfg
-            .omega_range
-            .unwrap_or_else(|| sea.spectrum.omega_range());
-        check(
-            "omega_min",
-            lo,
-            "0 <= omega_min < omega_max",
-            lo >= 0.0 && lo < hi,
-        )?;
-        check("omega_max", hi, "omega_max > omega_min, finite", hi > lo)?;
+        let (lo, hi) = check_sea(sea, cfg)?;
         // cumulative energy on a fine grid, Simpson per interval
         let h = (hi - lo) / GRID as f64;
         let mut cum = Vec::with_capacity(GRID + 1);
