@@ -93,6 +93,8 @@ class Slave:
             self.fmu.setReal([v.valueReference], [float(val)])
         elif v.type == "Integer":
             self.fmu.setInteger([v.valueReference], [int(val)])
+        elif v.type == "String":
+            self.fmu.setString([v.valueReference], [str(val)])
         else:
             self.fmu.setBoolean([v.valueReference], [val in (True, 1, "true", "1")])
 
@@ -117,8 +119,16 @@ def main():
         comps, conns = read_ssd(a.ssp, tmp)
         sea = comps["PlatformMotion"][1]
         seed = a.seed if a.seed is not None else int(comps["UavApproach"][1]["seed"][1])
-        comps["UavApproach"][1]["seed"] = ("Integer", str(seed))
-        comps["PlatformMotion"][1]["sea.landing_seed"] = ("Integer", str(seed))
+        if not 0 <= seed < 2**64:
+            sys.exit(f"--seed {seed}: allowed 0 ... {2**64 - 1}")
+        if seed <= 2**31 - 1:
+            comps["UavApproach"][1]["seed"] = ("Integer", str(seed))
+            comps["PlatformMotion"][1]["sea.landing_seed"] = ("Integer", str(seed))
+        else:
+            # beyond FMI 2.0's Integer (e.g. a campaign's sample seed): the
+            # String parameters, which take precedence (docs/fmi-layer.md)
+            comps["UavApproach"][1]["seed_u64"] = ("String", str(seed))
+            comps["PlatformMotion"][1]["sea.landing_seed_u64"] = ("String", str(seed))
         # the landing of the SSD's sea and rail point, for the seed
         cmd = [a.elektrail, "land", "--hs", sea["sea.Hs"][1], "--tp", sea["sea.Tp"][1],
                "--rail-x", sea["rail.x"][1], "--rail-y", sea["rail.y"][1], "--rail-z", sea["rail.z"][1],

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="PlatformMotion"
-  guid="{5ab57f76-55a6-fafc-2b14-a6bc2b4307b2}"
+  guid="{1a47b41a-7d2e-b3e4-7014-fe01b406a6da}"
   description="Floating-platform motion in a seeded JONSWAP sea (DNV-RP-C205) and the kinematics of a rail on its deck, outputs named like ElektRail&apos;s deck.* inputs"
   version="0.1.0"
   generationTool="elektrail-fmu 0.1.0"
@@ -108,174 +108,180 @@
       <Real unit="rad" start="0"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="sea.landing_seed" valueReference="12" description="-1 (default): unused, the phases are drawn from sea.seed. S &gt;= 0: the sea of elektrail land --seed S (phases drawn from elektrail_offshore::Seeds::split(S).sea, as the landing draws them; sea.seed is then ignored)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sea.landing_seed" valueReference="12" description="-1 (default): unused, the phases are drawn from sea.seed. S &gt;= 0: the sea of elektrail land --seed S (phases drawn from elektrail_offshore::Seeds::split(S).sea, as the landing draws them; sea.seed is then ignored); ignored when sea.landing_seed_u64 is non-empty" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-1" max="2147483647" start="-1"/>
     </ScalarVariable>
     <!-- index 13 -->
+    <ScalarVariable name="sea.t_start" valueReference="19" description="Sea-state time at the FMU&apos;s startTime, 0 ... 1e6 s: the FMU samples the sea at sea.t_start + (t - startTime), the meaning of elektrail land --t-sea-start (LandingInputs t_sea_start_s, the sea&apos;s time at the landing&apos;s t = 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="sea.landing_seed_u64" valueReference="80" description="Landing seed as a decimal string, 0 ... 18446744073709551615 (the seed column of a campaign&apos;s samples.csv; FMI 2.0 Integers stop at 2147483647): non-empty, it takes precedence over sea.landing_seed and sea.seed and draws the phases from elektrail_offshore::Seeds::split(S).sea; empty (default): sea.landing_seed applies" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 15 -->
     <ScalarVariable name="platform.viscous_damping_surge" valueReference="13" description="Additional linear (viscous) damping B_v of surge, added to the BEM radiation damping: [-w^2 (M+A) + i w (B+B_v) + C+K] xi = X; -1 = the preset&apos;s value (docs/wave-motion.md), else &gt;= 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="-1" max="10000000000000" start="-1"/>
     </ScalarVariable>
-    <!-- index 14 -->
+    <!-- index 16 -->
     <ScalarVariable name="platform.viscous_damping_sway" valueReference="14" description="Additional linear (viscous) damping B_v of sway; -1 = the preset&apos;s value, else &gt;= 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="-1" max="10000000000000" start="-1"/>
     </ScalarVariable>
-    <!-- index 15 -->
+    <!-- index 17 -->
     <ScalarVariable name="platform.viscous_damping_heave" valueReference="15" description="Additional linear (viscous) damping B_v of heave; -1 = the preset&apos;s value, else &gt;= 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="-1" max="10000000000000" start="-1"/>
     </ScalarVariable>
-    <!-- index 16 -->
+    <!-- index 18 -->
     <ScalarVariable name="platform.viscous_damping_roll" valueReference="16" description="Additional linear (viscous) damping B_v of roll; -1 = the preset&apos;s value, else &gt;= 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="-1" max="1000000000000000" start="-1"/>
     </ScalarVariable>
-    <!-- index 17 -->
+    <!-- index 19 -->
     <ScalarVariable name="platform.viscous_damping_pitch" valueReference="17" description="Additional linear (viscous) damping B_v of pitch; -1 = the preset&apos;s value, else &gt;= 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="-1" max="1000000000000000" start="-1"/>
     </ScalarVariable>
-    <!-- index 18 -->
+    <!-- index 20 -->
     <ScalarVariable name="platform.viscous_damping_yaw" valueReference="18" description="Additional linear (viscous) damping B_v of yaw; -1 = the preset&apos;s value, else &gt;= 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="-1" max="1000000000000000" start="-1"/>
     </ScalarVariable>
-    <!-- index 19 -->
+    <!-- index 21 -->
     <ScalarVariable name="sea.eta" valueReference="20" description="Wave elevation of the undisturbed incident wave at the motion reference point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 20 -->
+    <!-- index 22 -->
     <ScalarVariable name="platform.surge" valueReference="60" description="Platform surge at the motion reference point (x forward; earth-fixed axes along the platform&apos;s mean axes, origin at the mean position of the motion reference point, the waterline on the centreline for the presets)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 21 -->
+    <!-- index 23 -->
     <ScalarVariable name="platform.sway" valueReference="61" description="Platform sway at the motion reference point (y to port)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 22 -->
+    <!-- index 24 -->
     <ScalarVariable name="platform.heave" valueReference="21" description="Platform heave (up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 23 -->
+    <!-- index 25 -->
     <ScalarVariable name="platform.roll" valueReference="22" description="Platform roll, right-handed about x (x forward, y port, z up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 24 -->
+    <!-- index 26 -->
     <ScalarVariable name="platform.pitch" valueReference="23" description="Platform pitch, right-handed about y (positive lowers the bow)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 25 -->
+    <!-- index 27 -->
     <ScalarVariable name="platform.yaw" valueReference="62" description="Platform yaw, right-handed about z (positive turns the bow to port)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 26 -->
+    <!-- index 28 -->
     <ScalarVariable name="platform.surge_rate" valueReference="63" description="Time derivative of platform.surge" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 29 -->
     <ScalarVariable name="platform.sway_rate" valueReference="64" description="Time derivative of platform.sway" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 28 -->
+    <!-- index 30 -->
     <ScalarVariable name="platform.heave_rate" valueReference="24" description="Platform heave velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 29 -->
+    <!-- index 31 -->
     <ScalarVariable name="platform.roll_rate" valueReference="65" description="Time derivative of platform.roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 32 -->
     <ScalarVariable name="platform.pitch_rate" valueReference="66" description="Time derivative of platform.pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 33 -->
     <ScalarVariable name="platform.yaw_rate" valueReference="67" description="Time derivative of platform.yaw" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 34 -->
     <ScalarVariable name="platform.surge_acc" valueReference="70" description="Second time derivative of platform.surge (kinematic, gravity excluded)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 35 -->
     <ScalarVariable name="platform.sway_acc" valueReference="71" description="Second time derivative of platform.sway (kinematic, gravity excluded)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 36 -->
     <ScalarVariable name="platform.heave_acc" valueReference="72" description="Second time derivative of platform.heave (kinematic, gravity excluded)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 37 -->
     <ScalarVariable name="platform.roll_acc" valueReference="73" description="Second time derivative of platform.roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 38 -->
     <ScalarVariable name="platform.pitch_acc" valueReference="74" description="Second time derivative of platform.pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 39 -->
     <ScalarVariable name="platform.yaw_acc" valueReference="75" description="Second time derivative of platform.yaw" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 40 -->
     <ScalarVariable name="rail.disp_x" valueReference="30" description="Displacement of the rail reference point, x (mean platform axes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 41 -->
     <ScalarVariable name="rail.disp_y" valueReference="31" description="Displacement of the rail reference point, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 42 -->
     <ScalarVariable name="rail.disp_z" valueReference="32" description="Displacement of the rail reference point, z (vertical)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 43 -->
     <ScalarVariable name="rail.vel_x" valueReference="33" description="Velocity of the rail reference point, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 44 -->
     <ScalarVariable name="rail.vel_y" valueReference="34" description="Velocity of the rail reference point, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 45 -->
     <ScalarVariable name="rail.vel_z" valueReference="35" description="Velocity of the rail reference point, z (vertical)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 46 -->
     <ScalarVariable name="rail.acc_x" valueReference="36" description="Kinematic acceleration of the rail reference point, x (gravity excluded)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 47 -->
     <ScalarVariable name="rail.acc_y" valueReference="37" description="Kinematic acceleration of the rail reference point, y (gravity excluded)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 48 -->
     <ScalarVariable name="rail.acc_z" valueReference="38" description="Kinematic acceleration of the rail reference point, z (vertical, gravity excluded)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 49 -->
     <ScalarVariable name="rail.roll" valueReference="39" description="Rail roll about its own axis" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 50 -->
     <ScalarVariable name="rail.pitch_rate" valueReference="40" description="Time derivative of deck.pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 51 -->
     <ScalarVariable name="deck.pitch" valueReference="50" description="Rail inclination: right-handed about the rail lateral axis (x forward, z up); positive lowers the +x end (wave-motion convention). Connect to ElektRail deck.pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 52 -->
     <ScalarVariable name="deck.accel_along" valueReference="51" description="Kinematic acceleration of the rail point along the rail, gravity excluded. Connect to ElektRail deck.accel_along" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 53 -->
     <ScalarVariable name="deck.accel_lateral" valueReference="52" description="Kinematic acceleration of the rail point across the rail (to port of the rail axis), gravity excluded" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 54 -->
     <ScalarVariable name="deck.accel_normal" valueReference="53" description="Kinematic acceleration of the rail point along the rail normal (up), gravity excluded. Connect to ElektRail deck.accel_normal" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
       <Unknown index="21"/>
       <Unknown index="22"/>
       <Unknown index="23"/>
@@ -308,10 +314,10 @@
       <Unknown index="50"/>
       <Unknown index="51"/>
       <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
       <Unknown index="21"/>
       <Unknown index="22"/>
       <Unknown index="23"/>
@@ -344,6 +350,8 @@
       <Unknown index="50"/>
       <Unknown index="51"/>
       <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="UavApproach"
-  guid="{e466e51e-b6a8-12b9-a9ba-6c06b26756bd}"
+  guid="{34e65784-9e0b-6fda-5ff6-5e13ee32a761}"
   description="AP3-like tethered aircraft on final approach to the ElektRail carriage (elektrail-aircraft: autopilot, wind shear, Dryden turbulence, navigation sensor, initial dispersion; seeded as elektrail land), frame A outputs and the measured track the synchronisation uses"
   version="0.1.0"
   generationTool="elektrail-fmu 0.1.0"
@@ -52,201 +52,204 @@
   <DefaultExperiment startTime="0" stopTime="10" tolerance="1e-6" stepSize="0.04"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="seed" valueReference="1" description="Landing seed, as elektrail land --seed (default 11): split into the turbulence, navigation-noise and initial-dispersion streams exactly as the landing does (elektrail_offshore::Seeds::split)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="seed" valueReference="1" description="Landing seed, as elektrail land --seed (default 11): split into the turbulence, navigation-noise and initial-dispersion streams exactly as the landing does (elektrail_offshore::Seeds::split); ignored when seed_u64 is non-empty" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2147483647" start="11"/>
     </ScalarVariable>
     <!-- index 2 -->
+    <ScalarVariable name="seed_u64" valueReference="80" description="Landing seed as a decimal string, 0 ... 18446744073709551615 (the seed column of a campaign&apos;s samples.csv; FMI 2.0 Integers stop at 2147483647): non-empty, it takes precedence over the Integer seed; empty (default): seed applies" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 3 -->
     <ScalarVariable name="approach.distance" valueReference="2" description="Initial distance before the capture point, 30 ... 5000 m (landing default 200 m)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="30" max="5000" start="200"/>
     </ScalarVariable>
-    <!-- index 3 -->
+    <!-- index 4 -->
     <ScalarVariable name="wind.w20" valueReference="3" description="Mean wind speed at 20 ft, 0 ... 40 m/s (elektrail land --wind; --headwind H is w20 = |H|, wind.from = 0 or pi)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="40" start="0"/>
     </ScalarVariable>
-    <!-- index 4 -->
+    <!-- index 5 -->
     <ScalarVariable name="wind.from" valueReference="4" description="Direction the wind comes from relative to the rail: 0 = headwind, pi/2 = from the left (port)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="-10" max="10" start="0"/>
     </ScalarVariable>
-    <!-- index 5 -->
+    <!-- index 6 -->
     <ScalarVariable name="wind.turbulence" valueReference="5" description="Dryden turbulence (MIL-HDBK-1797 low altitude), as elektrail land --turbulence" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 6 -->
+    <!-- index 7 -->
     <ScalarVariable name="wind.sigma_w" valueReference="6" description="Vertical turbulence intensity sigma_w, 0 ... 10 m/s; 0 = 0.1 W20 (the MIL-HDBK-1797 rule, elektrail land without --sigma-w)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="10" start="0"/>
     </ScalarVariable>
-    <!-- index 7 -->
+    <!-- index 8 -->
     <ScalarVariable name="wind.origin_height" valueReference="7" description="Height of frame A&apos;s origin (the mean interface point) above the ground or sea, 0.5 ... 200 m, for the shear profile and the Dryden scales: 10 m on fixed ground (elektrail land without a sea); with a sea set rail.z + interface height (15 + 1 m by default), as the landing does" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.5" max="200" start="10"/>
     </ScalarVariable>
-    <!-- index 8 -->
+    <!-- index 9 -->
     <ScalarVariable name="solver.dt_max" valueReference="8" description="Largest internal step, 1e-4 ... 0.1 s: each communication step is split into equal steps of at most this (0.04 s = the landing&apos;s approach step)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0001" max="0.1" start="0.04"/>
     </ScalarVariable>
-    <!-- index 9 -->
+    <!-- index 10 -->
     <ScalarVariable name="approach.dispersion.x" valueReference="9" description="sigma of the initial along-track offset, 0 ... 250 m (LandingInputs approach.dispersion.x_m; landing default 5 m, assumed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="250" start="5"/>
     </ScalarVariable>
-    <!-- index 10 -->
+    <!-- index 11 -->
     <ScalarVariable name="approach.dispersion.y" valueReference="10" description="sigma of the initial cross-track offset, 0 ... 25 m (approach.dispersion.y_m; default 2 m, assumed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="25" start="2"/>
     </ScalarVariable>
-    <!-- index 11 -->
+    <!-- index 12 -->
     <ScalarVariable name="approach.dispersion.z" valueReference="11" description="sigma of the initial height offset, 0 ... 12.5 m (approach.dispersion.z_m; default 1 m, assumed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="12.5" start="1"/>
     </ScalarVariable>
-    <!-- index 12 -->
+    <!-- index 13 -->
     <ScalarVariable name="approach.dispersion.speed" valueReference="12" description="sigma of the initial airspeed offset, 0 ... 2 m/s (approach.dispersion.speed_m_s; default 1 m/s, assumed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="2" start="1"/>
     </ScalarVariable>
-    <!-- index 13 -->
+    <!-- index 14 -->
     <ScalarVariable name="approach.dispersion.heading" valueReference="13" description="sigma of the initial heading offset, 0 ... 0.125 rad (approach.dispersion.heading_rad; default 3 deg, assumed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="0" max="0.125" start="0.05235987755982989"/>
     </ScalarVariable>
-    <!-- index 14 -->
+    <!-- index 15 -->
     <ScalarVariable name="nav.sigma_pos_h" valueReference="14" description="Navigation noise: sigma of each horizontal position component, 0 ... 10 m (LandingInputs nav.sigma_pos_h_m; default 0.02 m, assumed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.02"/>
     </ScalarVariable>
-    <!-- index 15 -->
+    <!-- index 16 -->
     <ScalarVariable name="nav.sigma_pos_v" valueReference="15" description="Navigation noise: sigma of the vertical position, 0 ... 10 m (nav.sigma_pos_v_m; default 0.03 m, assumed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.03"/>
     </ScalarVariable>
-    <!-- index 16 -->
+    <!-- index 17 -->
     <ScalarVariable name="nav.sigma_vel" valueReference="16" description="Navigation noise: sigma of each velocity component, 0 ... 10 m/s (nav.sigma_vel_m_s; default 0.05 m/s, assumed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="10" start="0.05"/>
     </ScalarVariable>
-    <!-- index 17 -->
+    <!-- index 18 -->
     <ScalarVariable name="nav.latency" valueReference="17" description="Navigation latency from sampling to availability, 0 ... 2 s (nav.latency_s; default 0.05 s, assumed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="2" start="0.05"/>
     </ScalarVariable>
-    <!-- index 18 -->
+    <!-- index 19 -->
     <ScalarVariable name="nav.rate" valueReference="18" description="Navigation sampling rate, 1 ... 1000 Hz (nav.rate_hz; default 20 Hz, assumed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="1" max="1000" start="20"/>
     </ScalarVariable>
-    <!-- index 19 -->
+    <!-- index 20 -->
     <ScalarVariable name="nav.sigma_yaw" valueReference="19" description="Navigation noise: sigma of the measured heading, 0 ... 1 rad (nav.sigma_yaw_rad; default 0.0087 rad = 0.5 deg, assumed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="0" max="1" start="0.0087"/>
     </ScalarVariable>
-    <!-- index 20 -->
+    <!-- index 21 -->
     <ScalarVariable name="tether.force_x" valueReference="20" description="External (tether) force on the aircraft, frame A x, held over the communication step" causality="input" variability="continuous">
       <Real unit="N" min="-500000" max="500000" start="0"/>
     </ScalarVariable>
-    <!-- index 21 -->
+    <!-- index 22 -->
     <ScalarVariable name="tether.force_y" valueReference="21" description="External (tether) force on the aircraft, frame A y (port)" causality="input" variability="continuous">
       <Real unit="N" min="-500000" max="500000" start="0"/>
     </ScalarVariable>
-    <!-- index 22 -->
+    <!-- index 23 -->
     <ScalarVariable name="tether.force_z" valueReference="22" description="External (tether) force on the aircraft, frame A z (up)" causality="input" variability="continuous">
       <Real unit="N" min="-500000" max="500000" start="0"/>
     </ScalarVariable>
-    <!-- index 23 -->
+    <!-- index 24 -->
     <ScalarVariable name="wave_off" valueReference="23" description="Go around: once true at the start of a communication step, the autopilot leaves the approach and climbs holding the airspeed (latched; the landing commands it when the window closes without capture)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 24 -->
+    <!-- index 25 -->
     <ScalarVariable name="uav.x" valueReference="40" description="Aircraft position, frame A x (negative before the capture point)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 25 -->
+    <!-- index 26 -->
     <ScalarVariable name="uav.y" valueReference="41" description="Aircraft position, frame A y (port)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 26 -->
+    <!-- index 27 -->
     <ScalarVariable name="uav.z" valueReference="42" description="Aircraft position, frame A z (up, 0 = the mean interface point)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 28 -->
     <ScalarVariable name="uav.vx" valueReference="43" description="Aircraft ground velocity, frame A x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 28 -->
+    <!-- index 29 -->
     <ScalarVariable name="uav.vy" valueReference="44" description="Aircraft ground velocity, frame A y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 29 -->
+    <!-- index 30 -->
     <ScalarVariable name="uav.vz" valueReference="45" description="Aircraft ground velocity, frame A z (up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 31 -->
     <ScalarVariable name="uav.roll" valueReference="46" description="Roll attitude (&gt; 0 right wing down)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 32 -->
     <ScalarVariable name="uav.pitch" valueReference="47" description="Pitch attitude (&gt; 0 nose up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 33 -->
     <ScalarVariable name="uav.yaw" valueReference="48" description="Yaw (&gt; 0 nose left of +x)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 34 -->
     <ScalarVariable name="uav.airspeed" valueReference="49" description="True airspeed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 35 -->
     <ScalarVariable name="uav.alpha" valueReference="50" description="Angle of attack" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 36 -->
     <ScalarVariable name="uav.mode" valueReference="51" description="Autopilot mode: 1 approach, 2 flare, 3 wave-off, 4 climb-out" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 37 -->
     <ScalarVariable name="nav.valid" valueReference="60" description="A navigation measurement is available (false until the first one has passed the latency)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 38 -->
     <ScalarVariable name="nav.x" valueReference="61" description="Measured position, frame A x: the latest available measurement extrapolated over its age with its velocity (as the landing&apos;s synchronisation uses it); 0 while nav.valid is false" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 39 -->
     <ScalarVariable name="nav.y" valueReference="62" description="Measured position, frame A y (extrapolated)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 40 -->
     <ScalarVariable name="nav.z" valueReference="63" description="Measured position, frame A z (extrapolated)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 41 -->
     <ScalarVariable name="nav.vx" valueReference="64" description="Measured ground velocity, frame A x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 42 -->
     <ScalarVariable name="nav.vy" valueReference="65" description="Measured ground velocity, frame A y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 43 -->
     <ScalarVariable name="nav.vz" valueReference="66" description="Measured ground velocity, frame A z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 44 -->
     <ScalarVariable name="nav.yaw" valueReference="68" description="Measured heading of the latest available measurement (true yaw + noise nav.sigma_yaw, not extrapolated; as the landing&apos;s yaw actuator uses it); 0 while nav.valid is false" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 45 -->
     <ScalarVariable name="nav.t_sample" valueReference="67" description="Time the latest available measurement was taken (master time)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 46 -->
     <ScalarVariable name="wind.headwind" valueReference="70" description="Headwind at frame A&apos;s origin (the mean interface point): minus the air velocity&apos;s x. Connect to ElektRail wind.headwind" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 47 -->
     <ScalarVariable name="wind.u_x" valueReference="71" description="Air velocity at the aircraft, frame A x (mean + turbulence + gust)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 48 -->
     <ScalarVariable name="wind.u_y" valueReference="72" description="Air velocity at the aircraft, frame A y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 49 -->
     <ScalarVariable name="wind.u_z" valueReference="73" description="Air velocity at the aircraft, frame A z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="24" dependencies=""/>
       <Unknown index="25" dependencies=""/>
       <Unknown index="26" dependencies=""/>
       <Unknown index="27" dependencies=""/>
@@ -271,9 +274,9 @@
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="24"/>
       <Unknown index="25"/>
       <Unknown index="26"/>
       <Unknown index="27"/>
@@ -298,6 +301,7 @@
       <Unknown index="46"/>
       <Unknown index="47"/>
       <Unknown index="48"/>
+      <Unknown index="49"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

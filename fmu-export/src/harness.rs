@@ -425,6 +425,27 @@ impl<'a> Slave<'a> {
         }
     }
 
+    /// Read a String variable (copied before the next fmi2GetString).
+    pub fn get_string(&self, name: &str) -> Result<String, String> {
+        let v = find(self.vars, name)?;
+        if v.ty != VarType::String {
+            return Err(format!("{name} is not a String"));
+        }
+        let vr = [v.value_reference];
+        let mut p: sys::fmi2String = std::ptr::null();
+        unsafe {
+            check(
+                (self.api.get_string.unwrap())(self.c, vr.as_ptr(), 1, &mut p),
+                name,
+                &self.sink,
+            )?;
+            if p.is_null() {
+                return Err(format!("{name}: fmi2GetString returned NULL"));
+            }
+            Ok(CStr::from_ptr(p).to_string_lossy().into_owned())
+        }
+    }
+
     /// `fmi2GetFMUstate` + `fmi2SerializeFMUstate` (+ free): the state as bytes.
     pub fn serialize_state(&self) -> Result<Vec<u8>, String> {
         let api = self.api;

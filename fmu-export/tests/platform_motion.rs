@@ -425,13 +425,15 @@ fn packaged_fmu_matches_wave_motion_for_all_presets() {
         exit_init(&s);
         let m = c.motion();
         let mut t = 5.0;
-        assert_eq!(outputs_bits(&s), expected_bits(&m.sample(t)), "{c:?}");
+        // the sea's time is sea.t_start (0) + (t - startTime)
+        let sea = |t: f64| 0.0 + (t - 5.0);
+        assert_eq!(outputs_bits(&s), expected_bits(&m.sample(sea(t))), "{c:?}");
         let mut nonzero_roll = false;
         for j in 0..200 {
             let h = steps[j % steps.len()];
             s.do_step(t, h).unwrap();
             t += h;
-            let k = m.sample(t);
+            let k = m.sample(sea(t));
             assert_eq!(outputs_bits(&s), expected_bits(&k), "{c:?} t = {t}");
             nonzero_roll |= k.motion.disp[3] != 0.0;
         }
@@ -564,6 +566,8 @@ fn bad_parameters_fail_at_exit_initialization_naming_the_variable() {
         ("platform.viscous_damping_roll", Value::Real(-1.5)),
         ("sea.n_components", Value::Integer(0)),
         ("sea.n_components", Value::Integer(100_001)),
+        ("sea.t_start", Value::Real(-0.1)),
+        ("sea.t_start", Value::Real(1e6 + 1.0)),
     ];
     // Inside the declared range but rejected (the documented exception).
     let cases: &[(&str, Value, &str)] = &[
@@ -585,6 +589,14 @@ fn bad_parameters_fail_at_exit_initialization_naming_the_variable() {
             assert!(
                 e.contains(name) && e.contains("outside ["),
                 "{label} {name}: {e}"
+            );
+        }
+        for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let s = pm_slave(api, "bad");
+            let e = s.set("sea.t_start", &Value::Real(x)).unwrap_err();
+            assert!(
+                e.contains("sea.t_start") && e.contains("not finite"),
+                "{label} sea.t_start = {x}: {e}"
             );
         }
         for (name, value, allowed) in cases {
@@ -857,6 +869,274 @@ fn landing_seed_gives_the_sea_of_the_landing() {
                     "sea.seed = S is not the landing's sea"
                 );
             }
+        }
+    }
+}
+
+/// A campaign's sample seeds (u64, beyond FMI 2.0's 32-bit Integer) through
+/// `sea.landing_seed_u64` (decimal text, as in samples.csv): bit for bit
+/// the `wave_motion` motion with `Seeds::split(S).sea` and the `deck.pitch`
+/// `land_with_trace(.., S)` records from the release on (within its
+/// interpolation error, as `landing_seed_gives_the_sea_of_the_landing`),
+/// with `sea.landing_seed` left at 5 (the String takes precedence);
+/// `sea.landing_seed_u64 = "11"` is `sea.landing_seed = 11` bit for bit; bad
+/// text is refused by fmi2SetString, naming the variable.
+#[test]
+fn campaign_seeds_beyond_32_bits_through_landing_seed_u64() {
+    use elektrail_offshore::{land_with_trace, LandingInputs, Seeds, TracePhase};
+    let api = &binary("PlatformMotion").api;
+    let slave = |seed: &[(&str, Value)]| {
+        let s = pm_slave(api, "seed-u64");
+        setup(&s, 0.0);
+        for (n, v) in [
+            ("sea.Hs", Value::Real(2.5)),
+            ("sea.Tp", Value::Real(8.0)),
+            ("platform.preset", Value::Integer(2)),
+            ("rail.x", Value::Real(20.0)),
+            ("rail.z", Value::Real(15.0)),
+        ]
+        .iter()
+        .chain(seed)
+        {
+            s.set(n, v).unwrap();
+        }
+        enter_init(&s);
+        exit_init(&s);
+        s
+    };
+    // samples 0 and 1 of examples/scenarios/small.toml (master_seed 7)
+    for i in 0..2 {
+        let seed = elektrail::campaign::seed::sample_seed(7, i);
+        assert!(seed > u32::MAX as u64, "{seed} needs more than 32 bits");
+        let mut cfg = land_sea();
+        cfg.synthesis.seed = Seeds::split(seed).sea;
+        let reference = wave_motion::PlatformMotion::new(cfg).unwrap();
+        let inp = LandingInputs {
+            sea: Some(land_sea()),
+            ..LandingInputs::default()
+        };
+        let (record, trace) = land_with_trace(&inp, seed).unwrap();
+        let s = slave(&[
+            ("sea.landing_seed", Value::Integer(5)),
+            ("sea.landing_seed_u64", Value::String(seed.to_string())),
+        ]);
+        assert_eq!(
+            s.get_string("sea.landing_seed_u64").unwrap(),
+            seed.to_string()
+        );
+        let (mut t, mut max_d, mut max_pitch, mut n) = (0.0, 0.0f64, 0.0f64, 0);
+        for r in trace.iter().filter(|r| r.phase != TracePhase::Approach) {
+            s.do_step(t, r.t_s - t).unwrap();
+            t = r.t_s;
+            assert_eq!(
+                outputs_bits(&s),
+                expected_bits(&reference.sample(t)),
+                "seed {seed} t = {t}"
+            );
+            max_d = max_d.max((s.get_f64("deck.pitch").unwrap() - r.deck_pitch_rad).abs());
+            max_pitch = max_pitch.max(r.deck_pitch_rad.abs());
+            n += 1;
+        }
+        println!(
+            "campaign seed {seed} ({:?}): {n} rows bit-identical to wave_motion, max |deck.pitch - landing| {max_d:.2e} rad (max |pitch| {max_pitch:.2e})",
+            record.result
+        );
+        assert!(
+            n > 50 && max_pitch > 1e-4,
+            "{n} rows, max pitch {max_pitch:e}"
+        );
+        assert!(max_d < 1e-7 * max_pitch, "seed {seed}: {max_d:e}");
+    }
+    // "11" is sea.landing_seed 11; sea.landing_seed 5 alone is another sea
+    let a = slave(&[("sea.landing_seed", Value::Integer(11))]);
+    let b = slave(&[
+        ("sea.landing_seed", Value::Integer(5)),
+        ("sea.landing_seed_u64", Value::String("11".into())),
+    ]);
+    let c = slave(&[("sea.landing_seed", Value::Integer(5))]);
+    for k in 0..50 {
+        let t = k as f64 * 0.1;
+        for s in [&a, &b, &c] {
+            s.do_step(t, 0.1).unwrap();
+        }
+    }
+    assert_eq!(outputs_bits(&a), outputs_bits(&b));
+    assert_ne!(outputs_bits(&a), outputs_bits(&c));
+    for bad in [
+        "-1",
+        "+5",
+        " 5",
+        "5 ",
+        "0x10",
+        "1e9",
+        "18446744073709551616",
+        "eleven",
+    ] {
+        let s = pm_slave(api, "bad-seed");
+        let e = s
+            .set("sea.landing_seed_u64", &Value::String(bad.into()))
+            .unwrap_err();
+        assert!(
+            e.contains("sea.landing_seed_u64") && e.contains("18446744073709551615"),
+            "{bad:?}: {e}"
+        );
+    }
+}
+
+/// The 18 `platform.*` outputs in `RigidMotion` order (disp, vel, acc).
+const RIGID: [&str; 18] = [
+    "platform.surge",
+    "platform.sway",
+    "platform.heave",
+    "platform.roll",
+    "platform.pitch",
+    "platform.yaw",
+    "platform.surge_rate",
+    "platform.sway_rate",
+    "platform.heave_rate",
+    "platform.roll_rate",
+    "platform.pitch_rate",
+    "platform.yaw_rate",
+    "platform.surge_acc",
+    "platform.sway_acc",
+    "platform.heave_acc",
+    "platform.roll_acc",
+    "platform.pitch_acc",
+    "platform.yaw_acc",
+];
+
+fn rigid_of(m: &wave_motion::RigidMotion) -> [f64; 18] {
+    let mut x = [0.0; 18];
+    x[..6].copy_from_slice(&m.disp);
+    x[6..12].copy_from_slice(&m.vel);
+    x[12..].copy_from_slice(&m.acc);
+    x
+}
+
+/// PlatformMotion.fmu for the landing sea (`land_sea`, seed S through
+/// `sea.landing_seed`) with `sea.t_start` and startTime `start`, initialised.
+fn landing_sea_slave<'a>(api: &'a Fmi2Api, seed: u64, t_start: f64, start: f64) -> Slave<'a> {
+    let s = pm_slave(api, "t-sea-start");
+    setup(&s, start);
+    for (n, v) in [
+        ("sea.Hs", Value::Real(2.5)),
+        ("sea.Tp", Value::Real(8.0)),
+        ("platform.preset", Value::Integer(2)),
+        ("rail.x", Value::Real(20.0)),
+        ("rail.z", Value::Real(15.0)),
+        ("sea.landing_seed", Value::Integer(seed as i32)),
+        ("sea.t_start", Value::Real(t_start)),
+    ] {
+        s.set(n, &v).unwrap();
+    }
+    enter_init(&s);
+    exit_init(&s);
+    s
+}
+
+/// `sea.t_start` = `elektrail land --t-sea-start` (LandingInputs
+/// `t_sea_start_s`): with 37.5 s the FMU's `platform.*` outputs are the
+/// landing's platform motion: (1) bit for bit the landing's own deck sampler
+/// at full rate (`DeckSampler` with `full_rate`: `sample(t_sea_start_s + τ)`)
+/// for startTime 0, and within 1e-12 for startTime 100 s (the sea's time is
+/// `sea.t_start + (t - startTime)`, rounded once more); (2) the sampler the
+/// landing actually uses (0.2 s nodes, quintic Hermite): on the nodes within
+/// 1e-12, between them within its interpolation error; (3) the `deck.pitch`
+/// that `land_with_trace` records at every row from the release, as for
+/// `sea.landing_seed` above, and far from it with `sea.t_start` = 0.
+#[test]
+fn sea_t_start_is_the_landings_t_sea_start() {
+    use elektrail_offshore::landing_controller::LandingController;
+    use elektrail_offshore::{land_with_trace, LandingInputs, TracePhase};
+    let api = &binary("PlatformMotion").api;
+    let (seed, t_sea) = (11u64, 37.5);
+    let inp = LandingInputs {
+        sea: Some(land_sea()),
+        t_sea_start_s: t_sea,
+        ..LandingInputs::default()
+    };
+    let mut ctl = LandingController::new(inp.clone(), seed, false).unwrap();
+    let mut interpolated = ctl.motion_source_mut().clone();
+    let mut full = interpolated.clone();
+    full.full_rate = true;
+    let (mut max_full_100, mut max_node) = (0.0f64, 0.0f64);
+    // per output: the largest |value| and the largest interpolation error
+    let (mut range, mut interp) = ([0.0f64; 18], [0.0f64; 18]);
+    let (mut n, mut n_node) = (0, 0);
+    for start in [0.0, 100.0] {
+        let s = landing_sea_slave(api, seed, t_sea, start);
+        let h = 0.02;
+        let mut t = start;
+        for k in 1..=600 {
+            s.do_step(t, h).unwrap();
+            t += h;
+            // landing time τ: for startTime 0 the master time itself
+            let tau = if start == 0.0 { t } else { k as f64 * h };
+            let got: Vec<f64> = RIGID.iter().map(|n| s.get_f64(n).unwrap()).collect();
+            let want = rigid_of(&full.rigid(tau));
+            if start == 0.0 {
+                for (i, name) in RIGID.iter().enumerate() {
+                    assert_eq!(got[i].to_bits(), want[i].to_bits(), "{name} at τ = {tau}");
+                }
+                let lin = rigid_of(&interpolated.rigid(tau));
+                let on_node = ((tau / 0.2).round() * 0.2 - tau).abs() < 1e-9;
+                for i in 0..18 {
+                    let d = (got[i] - lin[i]).abs();
+                    range[i] = range[i].max(want[i].abs());
+                    interp[i] = interp[i].max(d);
+                    if on_node {
+                        max_node = max_node.max(d);
+                    }
+                }
+                n += 1;
+                n_node += on_node as usize;
+            } else {
+                for i in 0..18 {
+                    max_full_100 = max_full_100.max((got[i] - want[i]).abs());
+                }
+            }
+        }
+    }
+    // the largest interpolation error relative to its output's range
+    let max_interp = (0..18).map(|i| interp[i] / range[i]).fold(0.0f64, f64::max);
+    println!(
+        "sea.t_start 37.5 s, seed {seed}: {n} points bit-identical to the landing's sampler at full rate (startTime 0); startTime 100 s: max |Δ| {max_full_100:.2e}; the landing's interpolating sampler: {n_node} nodes max |Δ| {max_node:.2e}, max error / range of its output {max_interp:.2e}"
+    );
+    assert!(max_full_100 <= 1e-12, "startTime 100: {max_full_100:e}");
+    assert!(
+        n_node >= 50 && max_node <= 1e-12,
+        "{n_node} nodes: {max_node:e}"
+    );
+    assert!(max_interp < 1e-5, "interpolation: {max_interp:e}");
+    // (3) the deck pitch the landing records
+    let (record, trace) = land_with_trace(&inp, seed).unwrap();
+    let rows: Vec<_> = trace
+        .iter()
+        .filter(|r| r.phase != TracePhase::Approach)
+        .collect();
+    assert!(rows.len() > 50, "{} rows after the release", rows.len());
+    for t_start in [t_sea, 0.0] {
+        let s = landing_sea_slave(api, seed, t_start, 0.0);
+        let (mut t, mut max_d, mut max_pitch) = (0.0, 0.0f64, 0.0f64);
+        for r in &rows {
+            s.do_step(t, r.t_s - t).unwrap();
+            t = r.t_s;
+            max_d = max_d.max((s.get_f64("deck.pitch").unwrap() - r.deck_pitch_rad).abs());
+            max_pitch = max_pitch.max(r.deck_pitch_rad.abs());
+        }
+        println!(
+            "land --t-sea-start {t_sea} --seed {seed} ({:?}): sea.t_start {t_start}: max |deck.pitch - landing| {max_d:.2e} rad over {} rows (max |pitch| {max_pitch:.2e} rad)",
+            record.result,
+            rows.len()
+        );
+        assert!(max_pitch > 1e-3);
+        if t_start == t_sea {
+            assert!(max_d < 1e-7 * max_pitch, "{max_d:e}");
+        } else {
+            assert!(
+                max_d > 0.1 * max_pitch,
+                "sea.t_start = 0 is another part of the sea"
+            );
         }
     }
 }

@@ -106,11 +106,15 @@ fn value_in_range(v: &'static Variable) -> BoxedStrategy<f64> {
     }
 }
 
-/// One value per Real/Integer parameter of `M`, inside its declared range.
+/// One value per Real/Integer parameter of `M`, inside its declared range
+/// (String parameters, e.g. the u64 seeds, have no range; their bad values
+/// are in platform_motion.rs / uav_approach.rs).
 fn parameter_set<M: CoSimModel>() -> impl Strategy<Value = Vec<(&'static Variable, f64)>> {
     let vars: Vec<&'static Variable> = M::variables()
         .iter()
-        .filter(|v| v.causality == Causality::Parameter && v.ty != VarType::Boolean)
+        .filter(|v| {
+            v.causality == Causality::Parameter && matches!(v.ty, VarType::Real | VarType::Integer)
+        })
         .collect();
     let strategies: Vec<_> = vars.iter().map(|v| value_in_range(v)).collect();
     strategies.prop_map(move |xs| vars.iter().copied().zip(xs).collect())

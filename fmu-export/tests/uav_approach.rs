@@ -48,6 +48,15 @@ fn get(s: &Slave, name: &str) -> f64 {
 }
 
 fn starts(p: &Params) -> Vec<(&'static str, Value)> {
+    let mut v = integer_starts(p);
+    if let Some(s) = p.seed_u64 {
+        v.push(("seed_u64", Value::String(s.to_string())));
+    }
+    v
+}
+
+/// The start values but `seed_u64`.
+fn integer_starts(p: &Params) -> Vec<(&'static str, Value)> {
     vec![
         ("seed", Value::Integer(p.seed)),
         ("wind.w20", Value::Real(p.w20_m_s)),
@@ -182,6 +191,119 @@ fn on_the_landing_grid_the_fmu_is_the_landings_aircraft() {
                 assert!(dx.abs() < 1.5, "nav.x - uav.x = {dx}");
             }
         }
+    });
+}
+
+/// A campaign's sample seed (u64, beyond FMI 2.0's 32-bit Integer) through
+/// `seed_u64` (decimal text, as in samples.csv): the FMU is the aircraft of
+/// `land_with_trace(.., S)` bit for bit on the landing's grid, as for the
+/// small seeds above, with the Integer `seed` left at another value (the
+/// String takes precedence); `seed_u64 = "3"` equals `seed = 3` bit for bit;
+/// bad strings are refused by fmi2SetString, naming the variable.
+#[test]
+fn campaign_seeds_beyond_32_bits_through_seed_u64() {
+    // sample 0 and 1 of examples/scenarios/small.toml (master_seed 7), the
+    // seeds its samples.csv lists
+    let seeds: Vec<u64> = (0..2)
+        .map(|i| elektrail::campaign::seed::sample_seed(7, i))
+        .collect();
+    with_both("uav-approach-seed-u64", |api| {
+        for &seed in &seeds {
+            assert!(seed > u32::MAX as u64, "{seed} needs more than 32 bits");
+            let p = Params {
+                seed: 11,
+                seed_u64: Some(seed),
+                w20_m_s: 8.0,
+                turbulence: true,
+                ..Params::default()
+            };
+            let inp = p.landing_inputs();
+            let (rec, trace) = land_with_trace(&inp, seed).unwrap();
+            let until = rec.window_start_s.unwrap_or(f64::INFINITY);
+            let s = slave(api);
+            init(&s, &starts(&p));
+            assert_eq!(s.get_string("seed_u64").unwrap(), seed.to_string());
+            let c = inp.coupling;
+            let mut t = 0.0f64;
+            let mut n = 0;
+            for r in trace.iter().filter(|r| {
+                r.t_s < until && matches!(r.phase, TracePhase::Approach | TracePhase::Stroke)
+            }) {
+                let h = [c.dt_approach_s, c.dt_s, c.dt_window_s]
+                    .into_iter()
+                    .find(|h| t + h == r.t_s)
+                    .unwrap_or_else(|| panic!("no landing step from {t} to {}", r.t_s));
+                s.do_step(t, h).unwrap();
+                t += h;
+                for (name, want) in [
+                    ("uav.x", r.uav_x_m),
+                    ("uav.y", r.uav_y_m),
+                    ("uav.z", r.uav_z_m),
+                    ("uav.vx", r.uav_vx_m_s),
+                    ("uav.vz", r.uav_vz_m_s),
+                ] {
+                    let got = get(&s, name);
+                    assert_eq!(
+                        got.to_bits(),
+                        want.to_bits(),
+                        "seed {seed}: {name} at t = {t}: FMU {got}, land {want}"
+                    );
+                }
+                n += 1;
+            }
+            assert!(n > 150, "{n} rows");
+            println!("campaign seed {seed}: {n} approach rows bit-identical to land_with_trace");
+        }
+        // "3" is seed 3
+        let (a, b) = (slave(api), slave(api));
+        init(&a, &[("seed", Value::Integer(3))]);
+        init(
+            &b,
+            &[
+                ("seed", Value::Integer(11)),
+                ("seed_u64", Value::String("3".into())),
+            ],
+        );
+        for k in 0..50 {
+            let t = k as f64 * 0.04;
+            a.do_step(t, 0.04).unwrap();
+            b.do_step(t, 0.04).unwrap();
+        }
+        for n in ["uav.x", "uav.y", "uav.z", "uav.vx", "uav.vz", "nav.x"] {
+            assert_eq!(get(&a, n).to_bits(), get(&b, n).to_bits(), "{n}");
+        }
+        // and the Integer seed 11 is not (the String took precedence)
+        let c = slave(api);
+        init(&c, &[("seed", Value::Integer(11))]);
+        for k in 0..50 {
+            c.do_step(k as f64 * 0.04, 0.04).unwrap();
+        }
+        assert_ne!(get(&c, "uav.y").to_bits(), get(&b, "uav.y").to_bits());
+        // bad text: refused at the set, naming the variable and the range
+        for bad in [
+            "-1",
+            "+5",
+            " 5",
+            "5 ",
+            "0x10",
+            "1e9",
+            "18446744073709551616",
+            "seed",
+            "\u{663}",
+        ] {
+            let s = slave(api);
+            let e = s.set("seed_u64", &Value::String(bad.into())).unwrap_err();
+            assert!(
+                e.contains("seed_u64") && e.contains("18446744073709551615"),
+                "{bad:?}: {e}"
+            );
+        }
+        // empty: the Integer applies again
+        let s = slave(api);
+        s.set("seed_u64", &Value::String("12".into())).unwrap();
+        s.set("seed_u64", &Value::String(String::new())).unwrap();
+        init(&s, &[]);
+        assert_eq!(s.get_string("seed_u64").unwrap(), "");
     });
 }
 

@@ -170,6 +170,11 @@ impl Coupling {
     }
 }
 
+/// Largest sea-state start time [`LandingInputs::t_sea_start_s`] accepted [s]
+/// (11.6 days of sea; assumed, far beyond any record length). PlatformMotion.fmu's
+/// `sea.t_start` declares the same range.
+pub const T_SEA_START_MAX_S: f64 = 1e6;
+
 /// Everything one landing needs besides its seed. `Default` = the paper's
 /// system on fixed ground in calm air, the slack tether, ideal-ish navigation.
 ///
@@ -275,7 +280,7 @@ impl LandingInputs {
             "t_sea_start_s",
             self.t_sea_start_s,
             0.0,
-            1e6,
+            T_SEA_START_MAX_S,
             false,
             "[0, 1e6] s",
         )?;

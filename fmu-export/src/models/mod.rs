@@ -10,6 +10,34 @@ pub mod uav_approach;
 use crate::harness::{Experiment, ResultTable};
 use crate::CoSimModel;
 
+/// A landing seed given as a String parameter `field` (FMI 2.0 Integers are
+/// 32-bit, a campaign's sample seeds are u64): `""` = not given (the
+/// model's Integer seed applies), else the decimal digits of a u64, nothing
+/// else (no sign, spaces, `0x` or exponent), so the text of a samples.csv
+/// `seed` cell is taken as it is and a typo is an error, not another seed.
+pub fn parse_seed_u64(field: &str, text: &str) -> Result<Option<u64>, String> {
+    if text.is_empty() {
+        return Ok(None);
+    }
+    let shown: String = text.chars().take(40).collect();
+    let more = if text.chars().count() > 40 { "..." } else { "" };
+    let bad = || {
+        format!(
+            "invalid parameter {field} = \"{shown}{more}\": allowed the decimal digits of a seed 0 ... {} (no sign or spaces), or empty to use the Integer seed",
+            u64::MAX
+        )
+    };
+    if !text.bytes().all(|b| b.is_ascii_digit()) {
+        return Err(bad());
+    }
+    text.parse::<u64>().map(Some).map_err(|_| bad())
+}
+
+/// The String value of a seed parsed by [`parse_seed_u64`] (`""` = not given).
+pub fn seed_u64_text(seed: Option<u64>) -> String {
+    seed.map_or_else(String::new, |s| s.to_string())
+}
+
 /// Everything the packager needs to know about one model.
 #[derive(Clone, Copy)]
 pub struct ModelEntry {
@@ -137,5 +165,44 @@ pub fn oscillator_reference() -> Experiment {
             "moving_right".into(),
             "last_crossing_time".into(),
         ],
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn seed_strings() {
+        assert_eq!(parse_seed_u64("seed_u64", ""), Ok(None));
+        assert_eq!(parse_seed_u64("seed_u64", "0"), Ok(Some(0)));
+        assert_eq!(parse_seed_u64("seed_u64", "007"), Ok(Some(7)));
+        assert_eq!(
+            parse_seed_u64("seed_u64", "18446744073709551615"),
+            Ok(Some(u64::MAX))
+        );
+        for bad in [
+            "18446744073709551616",
+            "-1",
+            "+1",
+            " 1",
+            "1 ",
+            "0x10",
+            "1e3",
+            "1.0",
+            "abc",
+            "\u{663}",
+        ] {
+            let e = parse_seed_u64("sea.landing_seed_u64", bad).unwrap_err();
+            assert!(
+                e.contains("sea.landing_seed_u64") && e.contains("18446744073709551615"),
+                "{e}"
+            );
+        }
+        let long = "9".repeat(10_000);
+        let e = parse_seed_u64("seed_u64", &long).unwrap_err();
+        assert!(e.len() < 300, "the message shows a prefix only: {e}");
+        assert_eq!(seed_u64_text(None), "");
+        assert_eq!(seed_u64_text(Some(u64::MAX)), "18446744073709551615");
     }
 }

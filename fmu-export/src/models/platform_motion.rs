@@ -22,13 +22,21 @@
 //!
 //! `sea.landing_seed` S >= 0 draws the phases from
 //! [`Seeds::split`]`(S).sea`, the stream `elektrail land --seed S` gives its
-//! sea, so a system can bind the landing's sea; the landing's sea time is
-//! `t_sea_start_s` + t (0 + t by default) and the FMU's is the master time.
+//! sea, so a system can bind the landing's sea; `sea.landing_seed_u64` (a
+//! String, decimal) does the same for any u64 seed (a campaign's sample
+//! seeds, which FMI 2.0's 32-bit Integer cannot hold) and takes precedence
+//! when non-empty. `sea.t_start` is the sea's time at the FMU's startTime,
+//! [`LandingInputs::t_sea_start_s`](elektrail_offshore::LandingInputs) (`land
+//! --t-sea-start`): the FMU samples the sea at `sea.t_start + (t - startTime)`,
+//! as the landing samples it at `t_sea_start_s + τ` with its own time τ
+//! (`elektrail_offshore::deck::DeckSampler::sea_time`) and ElektRail.fmu's
+//! landing mode runs on τ = t - startTime.
 //! `platform.viscous_damping_*` set the additional linear damping B_v per DOF
 //! through [`PlatformPreset::response_with_damping`] (-1: the preset's value).
 
 use crate::state_bytes::{ByteReader, ByteWriter};
 use crate::{CoSimModel, Variable};
+use elektrail_offshore::scenario::T_SEA_START_MAX_S;
 use elektrail_offshore::Seeds;
 use wave_motion::{
     DeckKinematics, Jonswap, PlatformMotion as Motion, PlatformMotionConfig, PlatformPreset,
@@ -51,6 +59,10 @@ pub mod vr {
     pub const LANDING_SEED: u32 = 12;
     /// `platform.viscous_damping_surge` … `_yaw`: `VISCOUS_DAMPING + dof index`.
     pub const VISCOUS_DAMPING: u32 = 13;
+    /// `sea.t_start` [s].
+    pub const T_SEA_START: u32 = 19;
+    /// `sea.landing_seed_u64` (String).
+    pub const LANDING_SEED_U64: u32 = 80;
     pub const ETA: u32 = 20;
     pub const HEAVE: u32 = 21;
     pub const ROLL: u32 = 22;
@@ -129,7 +141,9 @@ static VARIABLES: &[Variable] = &[
     par!("rail.y", vr::RAIL_Y, 0.0, "m", "Rail reference point y in platform axes (to port)"),
     par!("rail.z", vr::RAIL_Z, 0.0, "m", "Rail reference point z in platform axes (up, above the motion reference point)"),
     par!("rail.heading", vr::RAIL_HEADING, 0.0, "rad", "Rail axis heading on the deck, anticlockwise from platform x"),
-    Variable::integer("sea.landing_seed", vr::LANDING_SEED).parameter().start_integer(-1).min(-1.0).max(2147483647.0).description("-1 (default): unused, the phases are drawn from sea.seed. S >= 0: the sea of elektrail land --seed S (phases drawn from elektrail_offshore::Seeds::split(S).sea, as the landing draws them; sea.seed is then ignored)"),
+    Variable::integer("sea.landing_seed", vr::LANDING_SEED).parameter().start_integer(-1).min(-1.0).max(2147483647.0).description("-1 (default): unused, the phases are drawn from sea.seed. S >= 0: the sea of elektrail land --seed S (phases drawn from elektrail_offshore::Seeds::split(S).sea, as the landing draws them; sea.seed is then ignored); ignored when sea.landing_seed_u64 is non-empty"),
+    par!("sea.t_start", vr::T_SEA_START, 0.0, "s", 0.0, T_SEA_START_MAX_S, "Sea-state time at the FMU's startTime, 0 ... 1e6 s: the FMU samples the sea at sea.t_start + (t - startTime), the meaning of elektrail land --t-sea-start (LandingInputs t_sea_start_s, the sea's time at the landing's t = 0)"),
+    Variable::string("sea.landing_seed_u64", vr::LANDING_SEED_U64).parameter().start_string("").description("Landing seed as a decimal string, 0 ... 18446744073709551615 (the seed column of a campaign's samples.csv; FMI 2.0 Integers stop at 2147483647): non-empty, it takes precedence over sea.landing_seed and sea.seed and draws the phases from elektrail_offshore::Seeds::split(S).sea; empty (default): sea.landing_seed applies"),
     par!("platform.viscous_damping_surge", vr::VISCOUS_DAMPING, -1.0, "N.s/m", -1.0, 1e13, "Additional linear (viscous) damping B_v of surge, added to the BEM radiation damping: [-w^2 (M+A) + i w (B+B_v) + C+K] xi = X; -1 = the preset's value (docs/wave-motion.md), else >= 0"),
     par!("platform.viscous_damping_sway", vr::VISCOUS_DAMPING + 1, -1.0, "N.s/m", -1.0, 1e13, "Additional linear (viscous) damping B_v of sway; -1 = the preset's value, else >= 0"),
     par!("platform.viscous_damping_heave", vr::VISCOUS_DAMPING + 2, -1.0, "N.s/m", -1.0, 1e13, "Additional linear (viscous) damping B_v of heave; -1 = the preset's value, else >= 0"),
@@ -186,6 +200,11 @@ struct Params {
     /// `sea.landing_seed`: -1 = unused, else the landing seed whose sea stream
     /// ([`Seeds::split`]`(S).sea`) replaces `seed`.
     landing_seed: i32,
+    /// `sea.landing_seed_u64`: when set, the landing seed (overrides
+    /// `landing_seed` and `seed`).
+    landing_seed_u64: Option<u64>,
+    /// `sea.t_start`: the sea's time at startTime [s].
+    t_sea_start: f64,
     /// `platform.viscous_damping_*` [N/(m/s), N m/(rad/s)]; -1 = the preset's.
     viscous_damping: [f64; 6],
 }
@@ -207,8 +226,10 @@ pub struct PlatformMotion {
     p: Params,
     /// Built at exitInitializationMode (None before).
     motion: Option<Motion>,
-    /// Time of the current communication point [s].
+    /// Time of the current communication point [s] (master time).
     t: f64,
+    /// startTime of the experiment [s] (the sea is at `sea.t_start` there).
+    start: f64,
     /// `motion.sample(t)` after initialisation (all zero before).
     k: DeckKinematics,
     /// Initialization Mode only: the motion built from the current parameters
@@ -297,6 +318,13 @@ fn wave_error(e: WaveError) -> String {
 }
 
 impl Params {
+    /// The landing seed in use: `sea.landing_seed_u64` when set, else
+    /// `sea.landing_seed` when >= 0, else none (`sea.seed` draws the phases).
+    fn landing_seed(&self) -> Option<u64> {
+        self.landing_seed_u64
+            .or((self.landing_seed >= 0).then_some(self.landing_seed as u64))
+    }
+
     /// The wave-motion configuration (validates the FMU-level fields; wave-motion
     /// validates the rest in [`Motion::new`]).
     fn config(&self) -> Result<PlatformMotionConfig, String> {
@@ -330,12 +358,17 @@ impl Params {
                 i32::MAX
             ));
         }
+        let t0 = self.t_sea_start;
+        if !(t0.is_finite() && (0.0..=T_SEA_START_MAX_S).contains(&t0)) {
+            return Err(format!(
+                "invalid parameter sea.t_start = {t0}: allowed 0 <= sea.t_start <= {T_SEA_START_MAX_S:e} s"
+            ));
+        }
         // the phases: sea.seed, or the sea stream of the landing seed exactly
         // as elektrail_offshore's landing draws it
-        let seed = if self.landing_seed >= 0 {
-            Seeds::split(self.landing_seed as u64).sea
-        } else {
-            self.seed as u64
+        let seed = match self.landing_seed() {
+            Some(s) => Seeds::split(s).sea,
+            None => self.seed as u64,
         };
         let mut cfg =
             PlatformMotionConfig::preset(self.hs, self.tp, preset, seed).map_err(wave_error)?;
@@ -376,6 +409,12 @@ impl Params {
 }
 
 impl PlatformMotion {
+    /// The sea's time at master time `t` [s]: `sea.t_start + (t - startTime)`,
+    /// as the landing's `t_sea_start_s + τ`.
+    fn sea_time(&self, t: f64) -> f64 {
+        self.p.t_sea_start + (t - self.start)
+    }
+
     /// The wave-motion model in use (after initialisation).
     pub fn motion(&self) -> Option<&Motion> {
         self.motion.as_ref()
@@ -390,7 +429,7 @@ impl PlatformMotion {
         let mut slot = self.init.borrow_mut();
         let built = slot.get_or_insert_with(|| {
             let m = self.p.build()?;
-            let k = m.sample(self.t);
+            let k = m.sample(self.sea_time(self.t));
             Ok((m, k))
         });
         match built {
@@ -409,6 +448,7 @@ impl PlatformMotion {
             vr::RAIL_Y => &mut self.p.rail.y_m,
             vr::RAIL_Z => &mut self.p.rail.z_m,
             vr::RAIL_HEADING => &mut self.p.rail.axis_heading_rad,
+            vr::T_SEA_START => &mut self.p.t_sea_start,
             v if (vr::VISCOUS_DAMPING..vr::VISCOUS_DAMPING + 6).contains(&v) => {
                 &mut self.p.viscous_damping[(v - vr::VISCOUS_DAMPING) as usize]
             }
@@ -443,10 +483,13 @@ impl CoSimModel for PlatformMotion {
                 preset: 2,
                 rail: RailConfig::default(),
                 landing_seed: -1,
+                landing_seed_u64: None,
+                t_sea_start: 0.0,
                 viscous_damping: [-1.0; 6],
             },
             motion: None,
             t: 0.0,
+            start: 0.0,
             k: DeckKinematics::default(),
             init: Default::default(),
         }
@@ -463,6 +506,7 @@ impl CoSimModel for PlatformMotion {
             vr::RAIL_Y => p.rail.y_m,
             vr::RAIL_Z => p.rail.z_m,
             vr::RAIL_HEADING => p.rail.axis_heading_rad,
+            vr::T_SEA_START => p.t_sea_start,
             v if (vr::VISCOUS_DAMPING..vr::VISCOUS_DAMPING + 6).contains(&v) => {
                 p.viscous_damping[(v - vr::VISCOUS_DAMPING) as usize]
             }
@@ -501,22 +545,48 @@ impl CoSimModel for PlatformMotion {
         Ok(())
     }
 
+    fn get_string(&self, vr: u32) -> Result<String, String> {
+        match vr {
+            vr::LANDING_SEED_U64 => Ok(super::seed_u64_text(self.p.landing_seed_u64)),
+            _ => Err(format!("no String variable with value reference {vr}")),
+        }
+    }
+
+    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), String> {
+        *self.init.get_mut() = None;
+        match vr {
+            vr::LANDING_SEED_U64 => {
+                self.p.landing_seed_u64 = super::parse_seed_u64("sea.landing_seed_u64", value)?
+            }
+            _ => return Err(format!("String variable {vr} cannot be set")),
+        }
+        Ok(())
+    }
+
     fn enter_initialization(&mut self, start_time: f64) {
         self.t = start_time;
+        self.start = start_time;
         *self.init.get_mut() = None;
     }
 
     fn exit_initialization(&mut self, start_time: f64) -> Result<(), String> {
         // Reuse the motion built for reads in Initialization Mode, if any.
         let (motion, k) = match self.init.get_mut().take() {
-            Some(Ok(built)) if self.t.to_bits() == start_time.to_bits() => built,
+            Some(Ok(built))
+                if self.t.to_bits() == start_time.to_bits()
+                    && self.start.to_bits() == start_time.to_bits() =>
+            {
+                built
+            }
             _ => {
+                self.start = start_time;
                 let m = self.p.build()?;
-                let k = m.sample(start_time);
+                let k = m.sample(self.sea_time(start_time));
                 (m, k)
             }
         };
         self.t = start_time;
+        self.start = start_time;
         self.k = k;
         self.motion = Some(motion);
         Ok(())
@@ -526,7 +596,7 @@ impl CoSimModel for PlatformMotion {
         let motion = self.motion.as_ref().ok_or("doStep before initialisation")?;
         // Outputs at the communication point t + h (the master's clock).
         self.t = t + h;
-        self.k = motion.sample(self.t);
+        self.k = motion.sample(self.p.t_sea_start + (self.t - self.start));
         Ok(())
     }
 
@@ -548,6 +618,7 @@ impl CoSimModel for PlatformMotion {
         ]
         .into_iter()
         .chain(p.viscous_damping)
+        .chain([p.t_sea_start])
         {
             w.f64(x);
         }
@@ -555,7 +626,9 @@ impl CoSimModel for PlatformMotion {
             .i32(p.n_components)
             .i32(p.preset)
             .i32(p.landing_seed);
-        w.bool(self.motion.is_some()).f64(self.t);
+        w.bool(p.landing_seed_u64.is_some())
+            .u64(p.landing_seed_u64.unwrap_or(0));
+        w.bool(self.motion.is_some()).f64(self.t).f64(self.start);
         w.finish()
     }
 
@@ -567,7 +640,7 @@ impl CoSimModel for PlatformMotion {
                 "PlatformMotion state version {v}, expected {STATE_VERSION}"
             ));
         }
-        let mut f = [0.0; 14];
+        let mut f = [0.0; 15];
         for x in &mut f {
             *x = r.f64()?;
         }
@@ -583,35 +656,48 @@ impl CoSimModel for PlatformMotion {
                 axis_heading_rad: f[7],
             },
             viscous_damping: [f[8], f[9], f[10], f[11], f[12], f[13]],
+            t_sea_start: f[14],
             seed: r.i32()?,
             n_components: r.i32()?,
             preset: r.i32()?,
             landing_seed: r.i32()?,
+            landing_seed_u64: {
+                let set = r.bool()?;
+                let s = r.u64()?;
+                set.then_some(s)
+            },
         };
         let initialized = r.bool()?;
         let t = r.f64()?;
+        let start = r.f64()?;
         r.finish()?;
-        let (motion, k) = if initialized {
-            let m = p
+        if !(t.is_finite() && start.is_finite()) {
+            return Err(format!(
+                "PlatformMotion state: non-finite time {t} or start time {start}"
+            ));
+        }
+        let mut m = Self {
+            p,
+            motion: None,
+            t,
+            start,
+            k: DeckKinematics::default(),
+            init: Default::default(),
+        };
+        if initialized {
+            let motion = p
                 .build()
                 .map_err(|e| format!("FMU state holds invalid parameters: {e}"))?;
-            let k = m.sample(t);
-            (Some(m), k)
-        } else {
-            (None, DeckKinematics::default())
-        };
-        Ok(Self {
-            p,
-            motion,
-            t,
-            k,
-            init: Default::default(),
-        })
+            m.k = motion.sample(m.sea_time(t));
+            m.motion = Some(motion);
+        }
+        Ok(m)
     }
 }
 
-/// 2: with `sea.landing_seed` and `platform.viscous_damping_*`.
-const STATE_VERSION: u32 = 2;
+/// 2: with `sea.landing_seed` and `platform.viscous_damping_*`; 3: with
+/// `sea.t_start`, `sea.landing_seed_u64` and the start time.
+const STATE_VERSION: u32 = 3;
 
 /// Extra HTML for the FMU's documentation/index.html.
 pub const DOC_HTML: &str = "<p>Motion of a floating platform in a long-crested JONSWAP sea (DNV-RP-C205 &sect;3.5.5, \

@@ -79,6 +79,8 @@ pub mod vr {
     pub const WIND_X: u32 = 71;
     pub const WIND_Y: u32 = 72;
     pub const WIND_Z: u32 = 73;
+    /// `seed_u64` (String).
+    pub const SEED_U64: u32 = 80;
 }
 
 /// Largest component of the tether force input [N] (elektrail-aircraft
@@ -99,7 +101,8 @@ macro_rules! out {
 }
 
 static VARIABLES: &[Variable] = &[
-    Variable::integer("seed", vr::SEED).parameter().start_integer(11).min(0.0).max(2147483647.0).description("Landing seed, as elektrail land --seed (default 11): split into the turbulence, navigation-noise and initial-dispersion streams exactly as the landing does (elektrail_offshore::Seeds::split)"),
+    Variable::integer("seed", vr::SEED).parameter().start_integer(11).min(0.0).max(2147483647.0).description("Landing seed, as elektrail land --seed (default 11): split into the turbulence, navigation-noise and initial-dispersion streams exactly as the landing does (elektrail_offshore::Seeds::split); ignored when seed_u64 is non-empty"),
+    Variable::string("seed_u64", vr::SEED_U64).parameter().start_string("").description("Landing seed as a decimal string, 0 ... 18446744073709551615 (the seed column of a campaign's samples.csv; FMI 2.0 Integers stop at 2147483647): non-empty, it takes precedence over the Integer seed; empty (default): seed applies"),
     Variable::real("approach.distance", vr::DISTANCE).parameter().start_real(200.0).unit("m").min(30.0).max(5000.0).description("Initial distance before the capture point, 30 ... 5000 m (landing default 200 m)"),
     Variable::real("wind.w20", vr::W20).parameter().start_real(0.0).unit("m/s").min(0.0).max(40.0).description("Mean wind speed at 20 ft, 0 ... 40 m/s (elektrail land --wind; --headwind H is w20 = |H|, wind.from = 0 or pi)"),
     Variable::real("wind.from", vr::WIND_FROM).parameter().start_real(0.0).unit("rad").min(-10.0).max(10.0).description("Direction the wind comes from relative to the rail: 0 = headwind, pi/2 = from the left (port)"),
@@ -152,7 +155,10 @@ static VARIABLES: &[Variable] = &[
 /// The fixed parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params {
+    /// `seed` (Integer).
     pub seed: i32,
+    /// `seed_u64` (String): when set, the landing seed (overrides `seed`).
+    pub seed_u64: Option<u64>,
     pub distance_m: f64,
     pub w20_m_s: f64,
     pub from_rad: f64,
@@ -170,6 +176,7 @@ impl Default for Params {
     fn default() -> Self {
         Self {
             seed: 11,
+            seed_u64: None,
             distance_m: 200.0,
             w20_m_s: 0.0,
             from_rad: 0.0,
@@ -184,6 +191,11 @@ impl Default for Params {
 }
 
 impl Params {
+    /// The landing seed in use: `seed_u64` when set, else `seed`.
+    pub fn landing_seed(&self) -> u64 {
+        self.seed_u64.unwrap_or(self.seed as u64)
+    }
+
     /// The landing inputs these parameters stand for (every other field at
     /// the landing's default; no sea: the height reference is
     /// `wind.origin_height`).
@@ -262,7 +274,7 @@ impl Sim {
     fn start(p: &Params) -> Result<Self, String> {
         let inp = p.landing_inputs();
         inp.validate().map_err(|e| e.to_string())?;
-        let seeds = Seeds::split(p.seed as u64);
+        let seeds = Seeds::split(p.landing_seed());
         let (ac, wind, nav) = approach::start(&inp, &seeds).map_err(|e| e.to_string())?;
         Ok(Self {
             ac,
@@ -395,8 +407,8 @@ impl UavApproach {
     }
 }
 
-/// 2: with the dispersion and navigation parameters.
-const STATE_VERSION: u32 = 2;
+/// 2: with the dispersion and navigation parameters; 3: with `seed_u64`.
+const STATE_VERSION: u32 = 3;
 
 impl CoSimModel for UavApproach {
     const MODEL_NAME: &'static str = "UavApproach";
@@ -513,6 +525,22 @@ impl CoSimModel for UavApproach {
         Ok(())
     }
 
+    fn get_string(&self, vr: u32) -> Result<String, String> {
+        match vr {
+            vr::SEED_U64 => Ok(super::seed_u64_text(self.p.seed_u64)),
+            _ => Err(format!("no String variable with value reference {vr}")),
+        }
+    }
+
+    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), String> {
+        self.invalidate();
+        match vr {
+            vr::SEED_U64 => self.p.seed_u64 = super::parse_seed_u64("seed_u64", value)?,
+            _ => return Err(format!("String variable {vr} cannot be set")),
+        }
+        Ok(())
+    }
+
     fn get_boolean(&self, vr: u32) -> Result<bool, String> {
         match vr {
             vr::TURBULENCE => Ok(self.p.turbulence),
@@ -571,6 +599,7 @@ impl CoSimModel for UavApproach {
         let mut w = ByteWriter::new();
         w.u32(STATE_VERSION);
         w.i32(p.seed);
+        w.bool(p.seed_u64.is_some()).u64(p.seed_u64.unwrap_or(0));
         for x in [
             p.distance_m,
             p.w20_m_s,
@@ -612,12 +641,18 @@ impl CoSimModel for UavApproach {
             ));
         }
         let seed = r.i32()?;
+        let seed_u64 = {
+            let set = r.bool()?;
+            let s = r.u64()?;
+            set.then_some(s)
+        };
         let mut x = [0.0; 6];
         for v in &mut x {
             *v = r.f64()?;
         }
         let mut p = Params {
             seed,
+            seed_u64,
             distance_m: x[0],
             w20_m_s: x[1],
             from_rad: x[2],
@@ -681,7 +716,8 @@ impl CoSimModel for UavApproach {
 
 pub const DOC_HTML: &str = "<p>The AP3-like aircraft's final approach to the ElektRail carriage (elektrail-aircraft), \
 started and stepped by the functions <code>elektrail land</code> uses (elektrail_offshore::approach), seeded as the landing \
-(<code>seed</code> = <code>elektrail land --seed</code>). Frame A: origin at the mean interface point, x along the rail in the \
+(<code>seed</code> = <code>elektrail land --seed</code>; seeds beyond 2147483647, e.g. a campaign's, as decimal text in \
+<code>seed_u64</code>, which takes precedence when non-empty). Frame A: origin at the mean interface point, x along the rail in the \
 landing direction, y to port, z up. Inputs: the tether force and the wave-off command, held over a step. Outputs: the true \
 state, the measured track (latest navigation sample, latency and noise included, extrapolated over its age) and the wind; \
 <code>wind.headwind</code> connects to ElektRail's <code>wind.headwind</code>. Communication steps are split into equal \
