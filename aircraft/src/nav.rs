@@ -20,6 +20,22 @@ use serde::{Deserialize, Serialize};
 use crate::error::{check_range, check_vec, AircraftError};
 use crate::noise::{stream, Gauss};
 
+/// ⌊x⌋ for the comparisons above without the libm call of `f64::floor` on
+/// baseline x86-64: the same value for every x (±0 aside), NaN and ±∞ kept.
+#[inline]
+fn floor(x: f64) -> f64 {
+    if x.abs() < 4_503_599_627_370_496.0 {
+        let t = x as i64 as f64; // truncation toward zero, exact below 2^52
+        if t > x {
+            t - 1.0
+        } else {
+            t
+        }
+    } else {
+        x // integral already, ±∞ or NaN
+    }
+}
+
 /// Sensor settings.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -168,14 +184,21 @@ impl NavSensor {
                     ));
                 }
                 // Only the last `capacity` samples of a long gap can matter.
-                let n = ((t - self.next_sample) / dt_s).floor();
+                let n = floor((t - self.next_sample) / dt_s);
                 if n > self.capacity as f64 {
                     self.next_sample += (n - self.capacity as f64) * dt_s;
                 }
                 // the yaw change along the shorter arc, when a sample needs it
                 let dyaw = if self.next_sample <= t {
                     let tau = std::f64::consts::TAU;
-                    (yaw - y0 + std::f64::consts::PI).rem_euclid(tau) - std::f64::consts::PI
+                    let a = yaw - y0 + std::f64::consts::PI;
+                    // rem_euclid is fmod (a libm call); in [0, 2π) it is the identity
+                    let r = if (0.0..tau).contains(&a) {
+                        a
+                    } else {
+                        a.rem_euclid(tau)
+                    };
+                    r - std::f64::consts::PI
                 } else {
                     0.0
                 };

@@ -158,7 +158,8 @@ impl DeckSampler {
             }
         }
         let u = ((t - self.t_first) / self.node_s).max(0.0);
-        let k = (u.floor() as usize).min(10_000_000);
+        // u ≥ 0 (NaN → 0 by the max): truncation is ⌊u⌋ without libm's floor
+        let k = (u as usize).min(10_000_000);
         let s = (u - k as f64).clamp(0.0, 1.0);
         let (a, b) = (self.node(k), self.node(k + 1));
         let h = self.node_s;

@@ -220,7 +220,31 @@ pub(crate) fn tether_force<S: RigidMotionSource>(
 /// The aircraft's trimmed pitch at the capture condition in calm air [rad]
 /// (the default cradle pitch): the calm glide's angle of attack (same lift
 /// coefficient to first order) plus the flight-path angle at capture.
+/// The last parameters' answer is kept per thread (a campaign's landings share
+/// them; the trim's eight autopilot iterations cost ≈ 12 k instructions).
 pub(crate) fn trimmed_capture_pitch(
+    acp: &elektrail_aircraft::AircraftParams,
+    ap: &elektrail_aircraft::AutopilotConfig,
+) -> Result<f64, OffshoreError> {
+    type Key = (
+        elektrail_aircraft::AircraftParams,
+        elektrail_aircraft::AutopilotConfig,
+    );
+    thread_local! {
+        static LAST: std::cell::RefCell<Option<(Key, f64)>> = const { std::cell::RefCell::new(None) };
+    }
+    if let Some(v) = LAST.with_borrow(|l| {
+        l.as_ref()
+            .and_then(|((p, a), v)| (p == acp && a == ap).then_some(*v))
+    }) {
+        return Ok(v);
+    }
+    let v = trim_capture_pitch(acp, ap)?;
+    LAST.with_borrow_mut(|l| *l = Some(((acp.clone(), ap.clone()), v)));
+    Ok(v)
+}
+
+fn trim_capture_pitch(
     acp: &elektrail_aircraft::AircraftParams,
     ap: &elektrail_aircraft::AutopilotConfig,
 ) -> Result<f64, OffshoreError> {
