@@ -338,3 +338,185 @@ fn bad_files_are_named_errors() {
     );
     assert!(e.contains("elektrail launch --inputs"), "{e}");
 }
+
+/// Issue 13 item 6 / brief item 3: a row of a campaign's samples.csv replays
+/// as a single landing: `elektrail campaign SCENARIO --sample-inputs INDEX`
+/// writes the sample's seed and inputs, `elektrail land --inputs` runs them,
+/// and the record's result, first_failed and margins are the row's, bit for
+/// bit (and stop_x_m, window_s, rail length, peaks, hold-down).
+#[test]
+fn campaign_rows_replay_as_single_landings() {
+    // barge, tight tolerances: rows that fail on dz_m, sink_rate_m_s,
+    // dpitch_rad and rows that succeed
+    let tiny = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/campaign_mixed.toml"
+    );
+    let dir = tmp("campaign");
+    let o = bin()
+        .args(["campaign", tiny, "--quiet", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(dir.join("samples.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    // every failed row and a few successes, both sea states
+    let mut picked: Vec<&Vec<&str>> = rows
+        .iter()
+        .filter(|r| r[col("result")] != "success")
+        .collect();
+    picked.extend(
+        rows.iter()
+            .filter(|r| r[col("result")] == "success")
+            .step_by(8),
+    );
+    assert!(picked.len() >= 4, "{} rows", picked.len());
+    let mut failed_seen = 0;
+    for row in picked {
+        let index = row[col("index")];
+        let file = tmp(&format!("sample{index}.json"));
+        let o = bin()
+            .args(["campaign", tiny, "--sample-inputs", index])
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        std::fs::write(&file, &o.stdout).unwrap();
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert_eq!(v["operation"], "landing");
+        assert_eq!(v["seed"].as_u64().unwrap().to_string(), row[col("seed")]);
+        if !v["not_attempted"].is_null() {
+            continue; // judged without a landing (wind limit, refused approach)
+        }
+        let rec = tmp(&format!("sample{index}.record.json"));
+        let o = bin()
+            .args(["land", "--inputs", file.to_str().unwrap(), "--record"])
+            .arg(&rec)
+            .output()
+            .unwrap();
+        assert!(matches!(o.status.code(), Some(0 | 1)), "{o:?}");
+        let r: serde_json::Value = serde_json::from_slice(&std::fs::read(&rec).unwrap()).unwrap();
+        assert_eq!(
+            r["result"].as_str().unwrap(),
+            row[col("result")],
+            "sample {index}"
+        );
+        assert_eq!(
+            r["first_failed"].as_str().unwrap_or(""),
+            row[col("first_failed")],
+            "sample {index}"
+        );
+        failed_seen += (row[col("result")] != "success") as usize;
+        let num = |s: &str| -> f64 {
+            if s.is_empty() {
+                f64::NAN
+            } else {
+                s.parse().unwrap()
+            }
+        };
+        let json_num = |x: &serde_json::Value| x.as_f64().unwrap_or(f64::NAN);
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+        for (h, cell) in header.iter().zip(row.iter()) {
+            let Some(k) = h.strip_prefix("margin_") else {
+                continue;
+            };
+            if k == "w20_m_s" {
+                continue; // the campaign's own criterion (the wind limit)
+            }
+            // −∞ is written as null in JSON and as "-inf" in the CSV
+            let m = r["margins"][k].as_f64().unwrap_or(f64::NEG_INFINITY);
+            assert!(
+                same(m, num(cell)),
+                "sample {index} margin {k}: {m} vs {cell}"
+            );
+        }
+        for k in [
+            "window_s",
+            "stop_x_m",
+            "rail_length_m",
+            "peak_uav_accel_m_s2",
+            "peak_carriage_accel_m_s2",
+            "hold_down_n",
+        ] {
+            assert!(
+                same(json_num(&r[k]), num(row[col(k)])),
+                "sample {index} {k}: {} vs {}",
+                r[k],
+                row[col(k)]
+            );
+        }
+    }
+    assert!(failed_seen >= 3, "{failed_seen} failed rows replayed");
+    // an index beyond the campaign is a usage error
+    let o = bin()
+        .args(["campaign", tiny, "--sample-inputs", "24"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("24 samples"));
+}
+
+/// A take-off row replays with `elektrail launch --inputs`, and `land`
+/// refuses it naming `launch`.
+#[test]
+fn campaign_take_off_rows_replay_with_launch() {
+    let scenario = tmp("takeoff.toml");
+    std::fs::write(
+        &scenario,
+        "name = \"t\"\nsamples_per_sea_state = 2\noperation = \"takeoff\"\n[wind]\nu10_m_s = 5.0\n[[sea_state]]\nhs_m = 1.5\ntp_s = 8.0\n",
+    )
+    .unwrap();
+    let dir = tmp("takeoff-out");
+    let o = bin()
+        .args(["campaign", scenario.to_str().unwrap(), "--quiet", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(dir.join("samples.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let row: Vec<&str> = lines.nth(1).unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let o = bin()
+        .args([
+            "campaign",
+            scenario.to_str().unwrap(),
+            "--sample-inputs",
+            row[0],
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let file = tmp("takeoff-sample.json");
+    std::fs::write(&file, &o.stdout).unwrap();
+    let rec = tmp("takeoff-sample.record.json");
+    let o = bin()
+        .args(["launch", "--inputs", file.to_str().unwrap(), "--record"])
+        .arg(&rec)
+        .output()
+        .unwrap();
+    assert!(matches!(o.status.code(), Some(0 | 1)), "{o:?}");
+    let r: serde_json::Value = serde_json::from_slice(&std::fs::read(&rec).unwrap()).unwrap();
+    assert_eq!(r["result"].as_str().unwrap(), row[col("result")]);
+    assert_eq!(
+        r["first_failed"].as_str().unwrap_or(""),
+        row[col("first_failed")]
+    );
+    for (h, cell) in header.iter().zip(row.iter()) {
+        if let Some(k) = h.strip_prefix("margin_") {
+            if let Some(m) = r["margins"][k].as_f64() {
+                assert_eq!(m.to_string(), *cell, "margin {k}");
+            }
+        }
+    }
+    let o = bin()
+        .args(["land", "--inputs", file.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("elektrail launch --inputs"));
+}

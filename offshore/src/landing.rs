@@ -264,7 +264,18 @@ fn simulate(
     seed: u64,
     want_trace: bool,
 ) -> Result<(LandingRecord, Vec<TraceRow>), OffshoreError> {
-    let mut ctl = LandingController::new(inp.clone(), seed, want_trace)?;
+    let ctl = LandingController::new(inp.clone(), seed, want_trace)?;
+    fly(ctl, inp, seed, want_trace)
+}
+
+/// The landing loop: the aircraft (its wind, its navigation sensor) and the
+/// carriage side `ctl`, whatever its motion source.
+pub(crate) fn fly<S: RigidMotionSource>(
+    mut ctl: LandingController<S>,
+    inp: &LandingInputs,
+    seed: u64,
+    want_trace: bool,
+) -> Result<(LandingRecord, Vec<TraceRow>), OffshoreError> {
     let seeds = Seeds::split(seed);
     let c = inp.coupling;
     let (mut ac, mut wind, mut nav) = crate::approach::start(inp, &seeds)?;
@@ -328,4 +339,79 @@ fn simulate(
         }
     }
     Ok((ctl.into_record(), trace))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Review 3, finding 4: with an external motion source the trace after
+    /// the window showed a zero deck (tracing was off and the deck not
+    /// sampled). Now: untraced rows there are NaN, never a made-up deck, and
+    /// with `with_trace(true)` an external source that is the landing's own
+    /// deck gives exactly `land_with_trace`'s rows and record.
+    #[test]
+    fn external_motion_source_trace_is_the_deck_or_nan() {
+        let inp = LandingInputs {
+            sea: Some(
+                wave_motion::PlatformMotionConfig::preset(
+                    2.0,
+                    8.0,
+                    wave_motion::PlatformPreset::BargeParametric,
+                    0,
+                )
+                .unwrap(),
+            ),
+            ..LandingInputs::default()
+        };
+        let seed = 3;
+        let (rec, trace) = crate::land_with_trace(&inp, seed).unwrap();
+        let external = || {
+            let c = inp.coupling;
+            let fg = crate::fixed::fixed_ground(&inp.params).unwrap();
+            let p = Platform::new(
+                inp.sea.as_ref(),
+                &Seeds::split(seed),
+                inp.t_sea_start_s,
+                c.deck_node_s,
+                fg.x_capture,
+                inp.interface.height_m,
+            )
+            .unwrap();
+            let rail = inp.sea.as_ref().unwrap().rail;
+            LandingController::with_motion_source(inp.clone(), seed, p.sampler, rail).unwrap()
+        };
+        let (rec2, trace2) = fly(external().with_trace(true), &inp, seed, true).unwrap();
+        assert_eq!(rec2, rec);
+        assert_eq!(trace2, trace);
+        let after = |r: &TraceRow| {
+            rec.window_start_s
+                .is_some_and(|w| r.t_s > w + inp.params.t_sync + 1e-9)
+        };
+        // the deck moves after the window (so a zero deck would be wrong)
+        assert!(trace
+            .iter()
+            .filter(|r| after(r))
+            .any(|r| r.deck_pitch_rad != 0.0));
+        let (rec3, trace3) = fly(external(), &inp, seed, true).unwrap();
+        assert_eq!(rec3, rec, "tracing does not change the record");
+        assert_eq!(trace3.len(), trace.len());
+        let mut n_after = 0;
+        for (a, b) in trace3.iter().zip(&trace) {
+            if after(a) {
+                n_after += 1;
+                assert!(
+                    a.deck_pitch_rad.is_nan() && a.interface_z_m.is_nan() && a.dz_m.is_nan(),
+                    "{a:?}"
+                );
+                assert_eq!(
+                    (a.t_s, a.carriage_x_m, a.phase),
+                    (b.t_s, b.carriage_x_m, b.phase)
+                );
+            } else {
+                assert_eq!(a, b);
+            }
+        }
+        assert!(n_after > 10, "{n_after} rows after the window");
+    }
 }

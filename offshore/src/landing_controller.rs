@@ -458,6 +458,9 @@ pub struct LandingController<S: RigidMotionSource = DeckSampler> {
     /// At the last judged instant: the deck at the carriage and the interface.
     dk1: DeckPoint,
     ifn1: InterfaceNow,
+    /// `dk1`/`ifn1` were sampled at the last judged instant (after the window
+    /// the deck is sampled only when tracing; else they are not known).
+    deck_known: bool,
 }
 
 impl LandingController<DeckSampler> {
@@ -497,6 +500,16 @@ impl<S: RigidMotionSource> LandingController<S> {
             .map_err(|e| OffshoreError::Sea(e.to_string()))?;
         let plat = Platform::with_source(source, rail, fg.x_capture, inp.interface.height_m);
         Self::build(inp, seed, seeds, fg, plat, false)
+    }
+
+    /// Sample the deck after the window too, so that [`Self::trace_row`]
+    /// gives the deck, the interface and the relative quantities there (off
+    /// by default for [`Self::with_motion_source`]: the record does not need
+    /// them; [`LandingController::new`] takes it as an argument). Does not
+    /// change the record.
+    pub fn with_trace(mut self, on: bool) -> Self {
+        self.want_trace = on;
+        self
     }
 
     fn build(
@@ -566,6 +579,7 @@ impl<S: RigidMotionSource> LandingController<S> {
             last_fix: None,
             carriage_inputs: Inputs::default(),
             dk1: DeckPoint::default(),
+            deck_known: false,
             ifn1: InterfaceNow::default(),
             inp,
         })
@@ -948,7 +962,8 @@ impl<S: RigidMotionSource> LandingController<S> {
         };
         let (x1, v1) = (r.y[0] + r.y[1] * (t - r.t), r.y[1]);
         // the deck at t1 is needed in the window (and for the trace) only
-        let (rm1, dk1) = if self.want_trace || !self.after_window {
+        self.deck_known = self.want_trace || !self.after_window;
+        let (rm1, dk1) = if self.deck_known {
             self.plat.at(t, x1, v1)
         } else {
             Default::default()
@@ -1029,6 +1044,10 @@ impl<S: RigidMotionSource> LandingController<S> {
 
     /// The trace row at the last judged instant for the free aircraft in
     /// state `s` (after a capture: the interface's position and velocity).
+    /// After the window without tracing ([`Self::with_trace`] off) the deck
+    /// is not sampled: the deck, interface and relative columns (and the
+    /// aircraft's, while it rides the interface) are NaN, not a zero deck
+    /// (review 3, finding 4).
     pub fn trace_row(&self, s: &AircraftState) -> TraceRow {
         let ap = &self.inp.approach.autopilot;
         match self.run.as_ref() {
@@ -1053,7 +1072,7 @@ impl<S: RigidMotionSource> LandingController<S> {
                 } else {
                     s.clone()
                 };
-                row(
+                let mut row = row(
                     self.t,
                     &s,
                     Some(r),
@@ -1063,7 +1082,11 @@ impl<S: RigidMotionSource> LandingController<S> {
                     self.cradle_pitch,
                     ap.capture_height,
                     self.fg.x_start,
-                )
+                );
+                if !self.deck_known {
+                    row.forget_deck(self.attached0);
+                }
+                row
             }
         }
     }

@@ -141,3 +141,34 @@ pub struct TraceRow {
     pub sink_rate_m_s: f64,
     pub phase: TracePhase,
 }
+
+impl TraceRow {
+    /// The deck was not sampled at this row: NaN for every column that
+    /// depends on it (the interface, the deck pitch, the relative
+    /// quantities, and the aircraft's when `riding` the interface).
+    pub(crate) fn forget_deck(&mut self, riding: bool) {
+        for v in [
+            &mut self.interface_x_m,
+            &mut self.interface_z_m,
+            &mut self.interface_vz_m_s,
+            &mut self.deck_pitch_rad,
+            &mut self.dx_m,
+            &mut self.dvx_m_s,
+            &mut self.dz_m,
+            &mut self.sink_rate_m_s,
+        ] {
+            *v = f64::NAN;
+        }
+        if riding {
+            for v in [
+                &mut self.uav_x_m,
+                &mut self.uav_y_m,
+                &mut self.uav_z_m,
+                &mut self.uav_vx_m_s,
+                &mut self.uav_vz_m_s,
+            ] {
+                *v = f64::NAN;
+            }
+        }
+    }
+}

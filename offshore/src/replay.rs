@@ -55,6 +55,8 @@ pub trait ReplayInputs: DeserializeOwned {
     const KIND: &'static str;
     /// A top-level record field only this operation's record has.
     const MARKER: &'static str;
+    /// The `operation` a campaign's replay file names.
+    const OPERATION: &'static str;
     /// The command that replays the other operation's records.
     const OTHER: (&'static str, &'static str);
     fn check(&self) -> Result<(), OffshoreError>;
@@ -63,6 +65,7 @@ pub trait ReplayInputs: DeserializeOwned {
 impl ReplayInputs for LandingInputs {
     const KIND: &'static str = "landing";
     const MARKER: &'static str = "wave_off";
+    const OPERATION: &'static str = "landing";
     const OTHER: (&'static str, &'static str) = ("release_airspeed_m_s", "elektrail launch");
     fn check(&self) -> Result<(), OffshoreError> {
         self.validate()
@@ -72,6 +75,7 @@ impl ReplayInputs for LandingInputs {
 impl ReplayInputs for LaunchInputs {
     const KIND: &'static str = "take-off";
     const MARKER: &'static str = "release_airspeed_m_s";
+    const OPERATION: &'static str = "takeoff";
     const OTHER: (&'static str, &'static str) = ("wave_off", "elektrail land");
     fn check(&self) -> Result<(), OffshoreError> {
         self.validate()
@@ -101,13 +105,16 @@ pub fn from_json<I: ReplayInputs>(text: &str) -> Result<Replay<I>, ReplayError> 
             ),
         ));
     };
-    if obj.contains_key(I::OTHER.0) {
+    let other_op = obj
+        .get("operation")
+        .and_then(Value::as_str)
+        .is_some_and(|o| o != I::OPERATION);
+    if other_op || obj.contains_key(I::OTHER.0) {
         return Err(err(
             "",
             format!(
-                "this is not a {} record (it has `{}`): replay it with `{} --inputs`",
+                "this is not a {} record: replay it with `{} --inputs`",
                 I::KIND,
-                I::OTHER.0,
                 I::OTHER.1
             ),
         ));
@@ -273,5 +280,170 @@ mod tests {
         assert_eq!((r.inputs, r.seed), (i, Some(9)));
         let e = launch_from_json(r#"{"wave_off": true, "inputs": {}}"#).unwrap_err();
         assert!(e.message.contains("elektrail land"), "{e}");
+    }
+
+    use proptest::prelude::*;
+
+    fn presets() -> Vec<wave_motion::PlatformPreset> {
+        use wave_motion::PlatformPreset::*;
+        vec![BargeParametric, SemiSubParametric, SparParametric]
+    }
+
+    /// Hs, Tp, γ, spreading s, wave heading, components, exact-Hs normalisation.
+    type DrawnSea = (f64, f64, Option<f64>, Option<f64>, f64, usize, bool);
+
+    /// A valid landing's inputs from a few drawn numbers (validated).
+    #[allow(clippy::too_many_arguments)]
+    fn drawn(
+        sea: Option<DrawnSea>,
+        preset: wave_motion::PlatformPreset,
+        w20: f64,
+        from: f64,
+        turbulence: bool,
+        tol: f64,
+        tension: Option<f64>,
+        distance: f64,
+    ) -> LandingInputs {
+        let mut i = LandingInputs::default();
+        if let Some((hs, tp, gamma, spread, heading, n, exact)) = sea {
+            let mut j = match gamma {
+                Some(g) => wave_motion::Jonswap::with_gamma(hs, tp, g).unwrap(),
+                None => wave_motion::Jonswap::new(hs, tp).unwrap(),
+            };
+            if exact {
+                j = j.with_normalisation(wave_motion::Normalisation::ExactHs);
+            }
+            let mut c = wave_motion::PlatformMotionConfig::preset(hs, tp, preset, 1).unwrap();
+            c.sea.spectrum = wave_motion::Spectrum::Jonswap(j);
+            c.sea.spreading = spread.map(|s| wave_motion::CosineSpreading::new(s).unwrap());
+            c.sea.mean_direction_rad = heading;
+            c.synthesis.n_components = n;
+            i.sea = Some(c);
+        }
+        i.wind.speed_w20_m_s = w20;
+        i.wind.from_rad = from;
+        if turbulence {
+            i.wind.turbulence = Some(Default::default());
+        }
+        i.tolerances = i.tolerances.scaled(tol);
+        if let Some(t) = tension {
+            i.tether = elektrail_aircraft::TetherLaw::Constant { tension_n: t };
+        }
+        i.approach.distance_m = distance;
+        i
+    }
+
+    fn sea_strategy() -> impl Strategy<Value = Option<DrawnSea>> {
+        proptest::option::of((
+            0.2f64..4.0,
+            5.0f64..14.0,
+            proptest::option::of(1.0f64..7.0),
+            proptest::option::of(0.5f64..200.0),
+            -3.1f64..3.1,
+            10usize..400,
+            any::<bool>(),
+        ))
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(48))]
+
+        /// Arbitrary valid inputs: serialise → read back → equal, and written
+        /// again to the same bytes.
+        #[test]
+        fn valid_inputs_round_trip(
+            sea in sea_strategy(),
+            preset in proptest::sample::select(presets()),
+            w20 in 0.0f64..15.0,
+            from in -3.1f64..3.1,
+            turbulence in any::<bool>(),
+            tol in 0.3f64..3.0,
+            tension in proptest::option::of(0.0f64..500.0),
+            distance in 60.0f64..1000.0,
+            seed in any::<u64>(),
+        ) {
+            let i = drawn(sea, preset, w20, from, turbulence, tol, tension, distance);
+            prop_assume!(i.validate().is_ok());
+            let text = serde_json::to_string(&i).unwrap();
+            let back = landing_from_json(&text).unwrap().inputs;
+            prop_assert_eq!(&back, &i);
+            prop_assert_eq!(serde_json::to_string(&back).unwrap(), text);
+            let rec = serde_json::json!({"seed": seed, "inputs": i});
+            let r = landing_from_json(&rec.to_string()).unwrap();
+            prop_assert_eq!(r.seed, Some(seed));
+        }
+
+        /// Arbitrary mutations of a valid inputs JSON (values replaced by
+        /// other JSON, keys removed or added) never panic: an error or
+        /// inputs that validate.
+        #[test]
+        fn mutated_inputs_never_panic(
+            sea in sea_strategy(),
+            picks in proptest::collection::vec((any::<proptest::sample::Index>(), 0usize..14), 1..6),
+        ) {
+            let i = drawn(sea, wave_motion::PlatformPreset::SemiSubParametric, 5.0, 0.0, true, 1.0, None, 200.0);
+            let mut v = serde_json::to_value(&i).unwrap();
+            for (at, what) in picks {
+                let paths = leaves(&v, String::new());
+                let p = &paths[at.index(paths.len())];
+                mutate(&mut v, p, what);
+            }
+            match landing_from_json(&v.to_string()) {
+                Ok(r) => prop_assert!(r.inputs.validate().is_ok()),
+                Err(e) => prop_assert!(!e.message.is_empty()),
+            }
+        }
+    }
+
+    /// JSON pointers of every value in `v`.
+    fn leaves(v: &Value, at: String) -> Vec<String> {
+        let mut out = vec![at.clone()];
+        match v {
+            Value::Object(m) => {
+                for (k, x) in m {
+                    out.extend(leaves(x, format!("{at}/{k}")));
+                }
+            }
+            Value::Array(a) => {
+                for (k, x) in a.iter().enumerate() {
+                    out.extend(leaves(x, format!("{at}/{k}")));
+                }
+            }
+            _ => {}
+        }
+        out
+    }
+
+    fn mutate(v: &mut Value, pointer: &str, what: usize) {
+        let replacement = match what {
+            0 => Value::Null,
+            1 => (-1.0).into(),
+            2 => 0.0.into(),
+            3 => 1e308.into(),
+            4 => (-1e308).into(),
+            5 => "x".into(),
+            6 => true.into(),
+            7 => Value::Array(vec![]),
+            8 => serde_json::json!({}),
+            9 => u64::MAX.into(),
+            10 => 1e-300.into(),
+            11 => (-7i64).into(),
+            // 12: remove the key, 13: add an unknown key beside it
+            _ => Value::Null,
+        };
+        if what >= 12 {
+            let (parent, key) = pointer.rsplit_once('/').unwrap_or(("", ""));
+            if let Some(Value::Object(m)) = v.pointer_mut(parent) {
+                if what == 12 {
+                    m.remove(key);
+                } else {
+                    m.insert("no_such_field".into(), 1.0.into());
+                }
+            }
+            return;
+        }
+        if let Some(x) = v.pointer_mut(pointer) {
+            *x = replacement;
+        }
     }
 }

@@ -241,6 +241,56 @@ impl OffshoreEvaluator {
 }
 
 impl OffshoreEvaluator {
+    /// Sample `index` of `plan` as a file `elektrail land --inputs` (a
+    /// landing) or `elektrail launch --inputs` (a take-off) replays: the
+    /// record's `seed` and `inputs` — the inputs this evaluator runs
+    /// ([`Self::inputs`], [`Self::takeoff_inputs`]) — with its `operation`,
+    /// `index` and `condition`, and `not_attempted` (the campaign's reason)
+    /// when the campaign judged the sample without running it: over the wind
+    /// limit (a replay runs it anyway) or refused by the aircraft model (a
+    /// replay is refused the same way, exit 2). The replayed record's
+    /// `result`, `first_failed` and `margins` are the sample's row
+    /// (tests/replay_cli.rs).
+    pub fn sample_replay(
+        &self,
+        plan: &super::Plan,
+        index: u64,
+    ) -> Result<serde_json::Value, String> {
+        let n = plan.n_samples();
+        if index >= n {
+            return Err(format!(
+                "sample {index}: the campaign has {n} samples (indices 0 … {})",
+                n.saturating_sub(1)
+            ));
+        }
+        let (c, s) = (plan.condition_of(index), plan.sample(index));
+        let inputs = match c.operation {
+            Operation::Landing => serde_json::to_value(self.inputs(c, &s)?),
+            Operation::Takeoff => serde_json::to_value(self.takeoff_inputs(c, &s)?),
+        }
+        .map_err(|e| e.to_string())?;
+        let not_attempted = match self.evaluate(c, &s)? {
+            o if o.first_failed.as_deref() == Some(WIND_CRITERION)
+                || o.first_failed.as_deref().is_some_and(|f| {
+                    f == APPROACH_WIND
+                        || f.starts_with(APPROACH_REFUSED)
+                        || f.starts_with(TAKEOFF_REFUSED)
+                }) =>
+            {
+                o.first_failed
+            }
+            _ => None,
+        };
+        Ok(serde_json::json!({
+            "operation": c.operation.name(),
+            "index": index,
+            "condition": c.id,
+            "not_attempted": not_attempted,
+            "seed": s.seed,
+            "inputs": inputs,
+        }))
+    }
+
     /// A sample not attempted because of `why` (the wind limit, the
     /// approach or the take-off the aircraft model refuses): failed, every criterion but the
     /// wind's unevaluated (NaN).

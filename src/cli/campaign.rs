@@ -34,6 +34,13 @@ pub struct CampaignArgs {
     /// output directory; the report goes to stderr.
     #[arg(long)]
     pub json: bool,
+    /// Print sample INDEX (a row's `index` in samples.csv) as a replay file
+    /// on stdout instead of running the campaign: its seed and the inputs the
+    /// campaign ran; `elektrail land --inputs FILE` (a landing row) or
+    /// `elektrail launch --inputs FILE` (a take-off row) re-runs it, giving
+    /// the row's result, first_failed and margins.
+    #[arg(long, value_name = "INDEX", conflicts_with_all = ["json", "shard", "resume"])]
+    pub sample_inputs: Option<u64>,
 }
 
 /// Read the scenario text and its label.
@@ -74,6 +81,22 @@ pub fn run(a: &CampaignArgs) -> Result<Verdict, CliError> {
     }
     let eval = campaign::offshore::OffshoreEvaluator::new(&scenario)?;
     let plan = campaign::Plan::new(&scenario);
+    if let Some(i) = a.sample_inputs {
+        output::claim_stdout("--sample-inputs")?;
+        let v = eval.sample_replay(&plan, i).map_err(CliError::usage)?;
+        if let Some(why) = v["not_attempted"].as_str() {
+            eprintln!(
+                "warning: the campaign did not run sample {i} ({why}); a replay runs it (or is refused as the campaign's was)"
+            );
+        }
+        let text = serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?;
+        output::emit_stdout("--sample-inputs", &format!("{text}\n"))?;
+        return Ok(Verdict::pass(format!(
+            "sample {i}: {} seed {}",
+            v["operation"].as_str().unwrap_or("?"),
+            v["seed"]
+        )));
+    }
     let shard = a.shard.unwrap_or(Shard::ALL);
     use crate::campaign::Operation;
     let what = match scenario.operations.as_slice() {
