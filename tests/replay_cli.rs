@@ -291,6 +291,13 @@ fn bad_files_are_named_errors() {
     // a bare object needs --seed
     let e = usage_error(&["land", "--inputs", "-"], "{}");
     assert!(e.contains("--seed"), "{e}");
+    // an endless file is refused at the size limit, not read forever
+    let o = bin()
+        .args(["land", "--inputs", "/dev/zero"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("MiB"));
     // a missing file names it
     let e = usage_error(&["land", "--inputs", "/nonexistent/r.json"], "");
     assert!(e.contains("/nonexistent/r.json"), "{e}");

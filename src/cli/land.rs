@@ -286,6 +286,10 @@ pub(crate) fn positive(name: &str, v: Option<f64>) -> Result<Option<f64>, CliErr
     }
 }
 
+/// Largest `--inputs` file [bytes] (64 MiB; a record with a BEM preset's RAO
+/// tables inline is ≈ 5 MB).
+pub const MAX_INPUTS_BYTES: u64 = 64 << 20;
+
 /// `--inputs FILE` (`-` = stdin) read back through
 /// [`elektrail_offshore::replay`]: the inputs, the seed (`--seed`, else the
 /// record's) and the sea's validity warnings (the rule of every sea option,
@@ -302,12 +306,23 @@ pub fn replay_inputs<I: ReplayInputs>(
     } else {
         file.display().to_string()
     };
-    let text = if stdin {
-        std::io::read_to_string(std::io::stdin())
+    // bounded: `--inputs /dev/zero` must not exhaust memory
+    let reader: Box<dyn std::io::Read> = if stdin {
+        Box::new(std::io::stdin())
     } else {
-        std::fs::read_to_string(file)
+        Box::new(
+            std::fs::File::open(file)
+                .map_err(|e| CliError::usage(format!("--inputs {name}: {e}")))?,
+        )
+    };
+    let text = std::io::read_to_string(std::io::Read::take(reader, MAX_INPUTS_BYTES + 1))
+        .map_err(|e| CliError::usage(format!("--inputs {name}: {e}")))?;
+    if text.len() as u64 > MAX_INPUTS_BYTES {
+        return Err(CliError::usage(format!(
+            "--inputs {name}: more than {} MiB: a record is at most that (a BEM preset's is ≈ 5 MiB)",
+            MAX_INPUTS_BYTES >> 20
+        )));
     }
-    .map_err(|e| CliError::usage(format!("--inputs {name}: {e}")))?;
     let r = replay::from_json::<I>(&text)
         .map_err(|e| CliError::usage(format!("--inputs {name}: {e}")))?;
     let seed = seed.or(r.seed).ok_or_else(|| {
