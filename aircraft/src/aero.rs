@@ -61,8 +61,19 @@ impl AirFrame {
     /// The frame on the axes `a` with γ_a = `gamma_air` (= `a.gamma_air()`).
     #[inline]
     pub(crate) fn from_axes(a: &WindAxes, gamma_air: f64, alpha: f64, bank: f64) -> Self {
-        let (e_l, e_x) = a.banked(alpha, bank);
-        Self {
+        Self::from_axes_sc(a, gamma_air, alpha, bank).0
+    }
+
+    /// [`Self::from_axes`] and (sin α, cos α), the values it used.
+    #[inline]
+    pub(crate) fn from_axes_sc(
+        a: &WindAxes,
+        gamma_air: f64,
+        alpha: f64,
+        bank: f64,
+    ) -> (Self, (f64, f64)) {
+        let (e_l, e_x, sc) = a.banked_sc(alpha, bank);
+        let f = Self {
             airspeed: a.airspeed,
             gamma_air,
             alpha,
@@ -71,18 +82,22 @@ impl AirFrame {
             e_y: a.e_y,
             e_l,
             e_x,
-        }
+        };
+        (f, sc)
     }
 
     /// Euler angles (roll, pitch, yaw) of the body frame (x forward, y left,
     /// z up; R = R_z(yaw) R_y(−pitch) R_x(roll)): roll > 0 right wing down,
     /// pitch > 0 nose up, yaw > 0 nose left of +x.
     pub fn euler(&self) -> (f64, f64, f64) {
+        self.euler_sc(fmath::sin_cos(self.alpha))
+    }
+
+    /// [`Self::euler`] with (sin α, cos α) given (= `fmath::sin_cos(self.alpha)`).
+    #[inline]
+    pub(crate) fn euler_sc(&self, (sa, ca): (f64, f64)) -> (f64, f64, f64) {
         let x = self.e_x;
-        let z = {
-            let (sa, ca) = fmath::sin_cos(self.alpha);
-            self.e_l * ca - self.e_v * sa
-        };
+        let z = self.e_l * ca - self.e_v * sa;
         let y = z.cross(&x);
         let pitch = fmath::asin(x.z);
         let yaw = fmath::atan2(x.y, x.x);
@@ -136,10 +151,17 @@ impl WindAxes {
     /// Lift axis e_l = cos φ e_l0 − sin φ e_y and thrust line e_x = cos α e_v + sin α e_l.
     #[inline]
     pub fn banked(&self, alpha: f64, bank: f64) -> (Vector3<f64>, Vector3<f64>) {
+        let (e_l, e_x, _) = self.banked_sc(alpha, bank);
+        (e_l, e_x)
+    }
+
+    /// [`Self::banked`] and (sin α, cos α).
+    #[inline]
+    pub fn banked_sc(&self, alpha: f64, bank: f64) -> (Vector3<f64>, Vector3<f64>, (f64, f64)) {
         let (sp, cp) = fmath::sin_cos(bank);
         let e_l = self.e_l0 * cp - self.e_y * sp;
         let (sa, ca) = fmath::sin_cos(alpha);
-        (e_l, self.e_v * ca + e_l * sa)
+        (e_l, self.e_v * ca + e_l * sa, (sa, ca))
     }
 }
 

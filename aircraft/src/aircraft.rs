@@ -30,6 +30,9 @@ pub const F_EXT_MAX: f64 = 1e6;
 
 type Y = SVector<f64, 13>;
 
+/// The air velocity, wind axes, forces and (sin α, cos α) of a refresh.
+type LastAir = (Vector3<f64>, Option<WindAxes>, AeroForces, (f64, f64));
+
 /// An AP3-like aircraft under its autopilot.
 #[derive(Clone, Debug)]
 pub struct Aircraft {
@@ -41,9 +44,10 @@ pub struct Aircraft {
     theta: f64,
     /// Mechanical energy ½ m v² + m g z at construction [J].
     energy0: f64,
-    /// The air velocity, wind axes and forces of the last [`Self::refresh_derived`]
-    /// (a speed cache: the next step in the same air reuses them bit for bit).
-    last_air: Option<(Vector3<f64>, Option<WindAxes>, AeroForces)>,
+    /// The air velocity, wind axes, forces and (sin α, cos α) of the last
+    /// [`Self::refresh_derived`] (a speed cache: the next step in the same air
+    /// reuses them bit for bit).
+    last_air: Option<LastAir>,
 }
 
 impl Aircraft {
@@ -115,6 +119,7 @@ impl Aircraft {
                 &v_g,
                 thrust,
                 &aero,
+                fmath::sin_cos(aero.frame.alpha).1,
                 &Vector3::zeros(),
             );
             g.mode = FlightMode::Approach;
@@ -233,12 +238,13 @@ impl Aircraft {
         self.aero_axes(wind).0
     }
 
-    /// [`Self::aero`] and the wind axes it used (`None` below [`AIRSPEED_MIN`]).
-    /// In the air of the last refresh (bit-equal `wind`, same velocity) the axes
-    /// and γ_a are those computed then, and the forces too when α = ϑ − γ_a
-    /// rounds back to the same α: the same numbers as computing them anew.
-    fn aero_axes(&self, wind: &Vector3<f64>) -> (AeroForces, Option<WindAxes>) {
-        if let Some((w, axes, a)) = &self.last_air {
+    /// [`Self::aero`], the wind axes it used (`None` below [`AIRSPEED_MIN`])
+    /// and (sin α, cos α) of its α. In the air of the last refresh (bit-equal
+    /// `wind`, same velocity) the axes and γ_a are those computed then, and the
+    /// forces too when α = ϑ − γ_a rounds back to the same α: the same numbers
+    /// as computing them anew.
+    fn aero_axes(&self, wind: &Vector3<f64>) -> (AeroForces, Option<WindAxes>, (f64, f64)) {
+        if let Some((w, axes, a, sc)) = &self.last_air {
             if w.iter()
                 .zip(wind.iter())
                 .all(|(a, b)| a.to_bits() == b.to_bits())
@@ -248,24 +254,33 @@ impl Aircraft {
                         let g = a.frame.gamma_air;
                         let alpha = self.theta - g;
                         if alpha == a.frame.alpha {
-                            (*a, Some(*ax))
+                            (*a, Some(*ax), *sc)
                         } else {
-                            let f = AirFrame::from_axes(ax, g, alpha, self.state.bank);
-                            (AeroForces::new(&self.params, f), Some(*ax))
+                            let (f, sc) = AirFrame::from_axes_sc(ax, g, alpha, self.state.bank);
+                            (AeroForces::new(&self.params, f), Some(*ax), sc)
                         }
                     }
-                    None => (AeroForces::zero(self.theta, self.state.bank), None),
+                    None => self.aero_zero(),
                 };
             }
         }
         match WindAxes::new(&(self.state.vel - wind)) {
             Some(ax) => {
                 let g = ax.gamma_air();
-                let f = AirFrame::from_axes(&ax, g, self.theta - g, self.state.bank);
-                (AeroForces::new(&self.params, f), Some(ax))
+                let (f, sc) = AirFrame::from_axes_sc(&ax, g, self.theta - g, self.state.bank);
+                (AeroForces::new(&self.params, f), Some(ax), sc)
             }
-            None => (AeroForces::zero(self.theta, self.state.bank), None),
+            None => self.aero_zero(),
         }
+    }
+
+    /// No aerodynamic force (airspeed below [`AIRSPEED_MIN`]): α = ϑ.
+    fn aero_zero(&self) -> (AeroForces, Option<WindAxes>, (f64, f64)) {
+        (
+            AeroForces::zero(self.theta, self.state.bank),
+            None,
+            fmath::sin_cos(self.theta),
+        )
     }
 
     /// Mechanical energy ½ m |v|² + m g z [J] (ground velocity, frame A).
@@ -297,11 +312,18 @@ impl Aircraft {
         check_vec("f_ext", f_ext, F_EXT_MAX)?;
         let p = &self.params;
         let s = &self.state;
-        let (aero, axes) = self.aero_axes(wind);
+        let (aero, axes, (_, cos_alpha)) = self.aero_axes(wind);
         let guidance0 = self.guidance;
-        let cmd =
-            self.guidance
-                .commands(&self.autopilot, p, &s.pos, &s.vel, s.thrust, &aero, f_ext);
+        let cmd = self.guidance.commands(
+            &self.autopilot,
+            p,
+            &s.pos,
+            &s.vel,
+            s.thrust,
+            &aero,
+            cos_alpha,
+            f_ext,
+        );
         // The air's velocity may have changed since the last step: α jumps with the
         // relative wind's direction (ϑ is continuous), then the RK4 carries α.
         let y0 = self.pack(aero.frame.alpha);
@@ -382,14 +404,14 @@ impl Aircraft {
         let s = &self.state;
         // as AeroForces::at, keeping the axes
         let axes = WindAxes::new(&(s.vel - wind));
-        let a = match &axes {
-            Some(ax) => AeroForces::new(
-                &self.params,
-                AirFrame::from_axes(ax, ax.gamma_air(), s.alpha, s.bank),
-            ),
-            None => AeroForces::zero(s.alpha, s.bank),
+        let (a, sc) = match &axes {
+            Some(ax) => {
+                let (f, sc) = AirFrame::from_axes_sc(ax, ax.gamma_air(), s.alpha, s.bank);
+                (AeroForces::new(&self.params, f), sc)
+            }
+            None => (AeroForces::zero(s.alpha, s.bank), fmath::sin_cos(s.alpha)),
         };
-        self.last_air = Some((*wind, axes, a));
+        self.last_air = Some((*wind, axes, a, sc));
         let s = &mut self.state;
         let f = a.frame;
         self.theta = f.alpha + f.gamma_air;
@@ -397,7 +419,7 @@ impl Aircraft {
         s.gamma_air = f.gamma_air;
         s.lift_n = a.lift_n;
         s.drag_n = a.drag_n;
-        let (roll, pitch, yaw) = f.euler();
+        let (roll, pitch, yaw) = f.euler_sc(sc);
         s.roll = roll;
         s.pitch = pitch;
         s.yaw = yaw;

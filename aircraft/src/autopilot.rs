@@ -297,7 +297,8 @@ impl Guidance {
         (vz.clamp(-cfg.vz_limit, cfg.vz_limit), dvz)
     }
 
-    /// The three commands at the current state.
+    /// The three commands at the current state; `cos_alpha` =
+    /// `fmath::sin_cos(aero.frame.alpha).1` (the caller has it from the frame).
     #[allow(clippy::too_many_arguments)]
     pub fn commands(
         &mut self,
@@ -307,10 +308,11 @@ impl Guidance {
         vel: &Vector3<f64>,
         thrust: f64,
         aero: &AeroForces,
+        cos_alpha: f64,
         f_ext: &Vector3<f64>,
     ) -> Commands {
         let fr = &aero.frame;
-        let ca = fmath::sin_cos(fr.alpha).1;
+        let ca = cos_alpha;
         let m = p.m;
         // Longitudinal: vertical speed by lift.
         let (vz_c, dvz_c) = self.vz_command(cfg, p, pos, vel, aero, ca);
