@@ -96,6 +96,12 @@ impl Default for Coupling {
     }
 }
 
+/// Most coupling steps a landing may be asked for, t_max_s over the smallest
+/// step (assumed bound: 20× the fine reference's 2.4e5; a trace of 5e6 rows
+/// is ≈ 0.7 GB). A replayed file can set any coupling; without the bound
+/// `t_max_s` 600 s at 1e-5 s steps would be 6e7 steps.
+pub const MAX_COUPLING_STEPS: f64 = 5e6;
+
 impl Coupling {
     /// A fine reference: 2 ms / 0.5 ms / 2 ms steps, rtol 1e-10, deck at full rate.
     pub fn reference() -> Self {
@@ -166,6 +172,17 @@ impl Coupling {
             600.0,
             false,
             "[1, 600] s",
+        )?;
+        // the steps a landing may take, and so its time and trace rows
+        // (≈ 140 B each): bounded now that inputs can come from a file
+        let h_min = self.dt_approach_s.min(self.dt_s).min(self.dt_window_s);
+        check(
+            "coupling.t_max_s",
+            self.t_max_s,
+            1.0,
+            MAX_COUPLING_STEPS * h_min,
+            false,
+            "t_max_s / min(dt_approach_s, dt_s, dt_window_s) <= 5e6 steps",
         )
     }
 }
