@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ElektRail"
-  guid="{8c69d88b-0c10-1000-1352-ceeb838d96e8}"
+  guid="{ab4af457-1892-7481-45fc-36e47f260b48}"
   description="ElektRail carriage with bungee launch-and-landing boosters (Mueller et al., Energies 2022, 15, 2502): one landing or take-off on the rail, phases switched at events located inside each step"
   version="0.1.0"
   generationTool="elektrail-fmu 0.1.0"
@@ -465,50 +465,62 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 99 -->
+    <ScalarVariable name="landing.planned" valueReference="165" description="Landing mode: the release has been planned (the landing&apos;s step schedule, elektrail_offshore::StepSchedule). Connect to UavApproach landing.planned" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="landing.fine_from" valueReference="166" description="Landing mode: master time from which the landing steps finely (coupling.dt_window_s; the step schedule), 1e300 while not yet known. Connect to UavApproach landing.fine_from" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="landing.window_end" valueReference="167" description="Landing mode: master time the synchronisation window ends (the step schedule), 1e300 while not yet known. Connect to UavApproach landing.window_end" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 102 -->
     <ScalarVariable name="landing.margin.dx_m" valueReference="170" description="Landing mode: margin (tolerance - |value|)/tolerance of dx_m at the capture (or a wave-off&apos;s first failure), as the record; -1e300 (the record&apos;s -inf) while the window has not opened" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 100 -->
+    <!-- index 103 -->
     <ScalarVariable name="landing.margin.dy_m" valueReference="171" description="Landing mode: margin of dy_m, as the record" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 101 -->
+    <!-- index 104 -->
     <ScalarVariable name="landing.margin.dvx_m_s" valueReference="172" description="Landing mode: margin of dvx_m_s, as the record" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 102 -->
+    <!-- index 105 -->
     <ScalarVariable name="landing.margin.sink_rate_m_s" valueReference="173" description="Landing mode: margin of sink_rate_m_s, as the record" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 103 -->
+    <!-- index 106 -->
     <ScalarVariable name="landing.margin.dz_m" valueReference="174" description="Landing mode: margin of dz_m, as the record" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 104 -->
+    <!-- index 107 -->
     <ScalarVariable name="landing.margin.dyaw_rad" valueReference="175" description="Landing mode: margin of dyaw_rad, as the record" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 105 -->
+    <!-- index 108 -->
     <ScalarVariable name="landing.margin.dpitch_rad" valueReference="176" description="Landing mode: margin of dpitch_rad, as the record" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 106 -->
+    <!-- index 109 -->
     <ScalarVariable name="landing.margin.droll_rad" valueReference="177" description="Landing mode: margin of droll_rad, as the record" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 107 -->
+    <!-- index 110 -->
     <ScalarVariable name="landing.margin.stop_x_m" valueReference="178" description="Landing mode: margin of the stop within the rail, as the record" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 108 -->
+    <!-- index 111 -->
     <ScalarVariable name="landing.margin.uav_accel_m_s2" valueReference="179" description="Landing mode: margin of the peak UAV acceleration, as the record" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 109 -->
+    <!-- index 112 -->
     <ScalarVariable name="landing.margin.carriage_accel_m_s2" valueReference="180" description="Landing mode: margin of the peak carriage acceleration, as the record" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 110 -->
+    <!-- index 113 -->
     <ScalarVariable name="landing.margin.cord_strain" valueReference="181" description="Landing mode: margin of the peak cord strain, as the record" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
@@ -544,6 +556,9 @@
       <Unknown index="108" dependencies=""/>
       <Unknown index="109" dependencies=""/>
       <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="38"/>
@@ -576,6 +591,9 @@
       <Unknown index="108"/>
       <Unknown index="109"/>
       <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="UavApproach"
-  guid="{34e65784-9e0b-6fda-5ff6-5e13ee32a761}"
+  guid="{c0957d26-5f70-f9d5-e30e-9984a47a4f11}"
   description="AP3-like tethered aircraft on final approach to the ElektRail carriage (elektrail-aircraft: autopilot, wind shear, Dryden turbulence, navigation sensor, initial dispersion; seeded as elektrail land), frame A outputs and the measured track the synchronisation uses"
   version="0.1.0"
   generationTool="elektrail-fmu 0.1.0"
@@ -84,7 +84,7 @@
       <Real unit="m" min="0.5" max="200" start="10"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="solver.dt_max" valueReference="8" description="Largest internal step, 1e-4 ... 0.1 s: each communication step is split into equal steps of at most this (0.04 s = the landing&apos;s approach step)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.dt_max" valueReference="8" description="The aircraft&apos;s step on the approach, 1e-4 ... 0.1 s (the landing&apos;s coupling.dt_approach_s, 0.04 s): the aircraft steps on the landing&apos;s own grid (elektrail_offshore::Coupling::step_at with the landing.* inputs; 0.02 s once planned, 0.005 s in the window, 0.05 s after it), independent of the communication step; outputs between grid points are interpolated" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0001" max="0.1" start="0.04"/>
     </ScalarVariable>
     <!-- index 10 -->
@@ -144,115 +144,124 @@
       <Real unit="N" min="-500000" max="500000" start="0"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="wave_off" valueReference="23" description="Go around: once true at the start of a communication step, the autopilot leaves the approach and climbs holding the airspeed (latched; the landing commands it when the window closes without capture)" causality="input" variability="discrete">
+    <ScalarVariable name="wave_off" valueReference="23" description="Go around: once true at the start of a communication step, the autopilot leaves the approach from its next grid point and climbs holding the airspeed (latched; the landing commands it when the window closes without capture)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 25 -->
+    <ScalarVariable name="landing.planned" valueReference="24" description="The landing&apos;s step schedule: the release has been planned (steps of 0.02 s from the next grid point). Connect from ElektRail landing.planned; unconnected, the aircraft keeps the approach step solver.dt_max" causality="input" variability="discrete">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="landing.fine_from" valueReference="25" description="The landing&apos;s step schedule: master time of the first fine (0.005 s) step, 1e300 = not yet known. Connect from ElektRail landing.fine_from" causality="input" variability="continuous">
+      <Real unit="s" min="-1000000000" max="1e300" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="landing.window_end" valueReference="26" description="The landing&apos;s step schedule: master time the synchronisation window ends (0.05 s steps after it), 1e300 = not yet known. Connect from ElektRail landing.window_end" causality="input" variability="continuous">
+      <Real unit="s" min="-1000000000" max="1e300" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 28 -->
     <ScalarVariable name="uav.x" valueReference="40" description="Aircraft position, frame A x (negative before the capture point)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 26 -->
+    <!-- index 29 -->
     <ScalarVariable name="uav.y" valueReference="41" description="Aircraft position, frame A y (port)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 30 -->
     <ScalarVariable name="uav.z" valueReference="42" description="Aircraft position, frame A z (up, 0 = the mean interface point)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 28 -->
+    <!-- index 31 -->
     <ScalarVariable name="uav.vx" valueReference="43" description="Aircraft ground velocity, frame A x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 29 -->
+    <!-- index 32 -->
     <ScalarVariable name="uav.vy" valueReference="44" description="Aircraft ground velocity, frame A y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 33 -->
     <ScalarVariable name="uav.vz" valueReference="45" description="Aircraft ground velocity, frame A z (up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 34 -->
     <ScalarVariable name="uav.roll" valueReference="46" description="Roll attitude (&gt; 0 right wing down)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 35 -->
     <ScalarVariable name="uav.pitch" valueReference="47" description="Pitch attitude (&gt; 0 nose up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 36 -->
     <ScalarVariable name="uav.yaw" valueReference="48" description="Yaw (&gt; 0 nose left of +x)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 37 -->
     <ScalarVariable name="uav.airspeed" valueReference="49" description="True airspeed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 38 -->
     <ScalarVariable name="uav.alpha" valueReference="50" description="Angle of attack" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 39 -->
     <ScalarVariable name="uav.mode" valueReference="51" description="Autopilot mode: 1 approach, 2 flare, 3 wave-off, 4 climb-out" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 40 -->
     <ScalarVariable name="nav.valid" valueReference="60" description="A navigation measurement is available (false until the first one has passed the latency)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 41 -->
     <ScalarVariable name="nav.x" valueReference="61" description="Measured position, frame A x: the latest available measurement extrapolated over its age with its velocity (as the landing&apos;s synchronisation uses it); 0 while nav.valid is false" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 42 -->
     <ScalarVariable name="nav.y" valueReference="62" description="Measured position, frame A y (extrapolated)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 43 -->
     <ScalarVariable name="nav.z" valueReference="63" description="Measured position, frame A z (extrapolated)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 44 -->
     <ScalarVariable name="nav.vx" valueReference="64" description="Measured ground velocity, frame A x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 45 -->
     <ScalarVariable name="nav.vy" valueReference="65" description="Measured ground velocity, frame A y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 46 -->
     <ScalarVariable name="nav.vz" valueReference="66" description="Measured ground velocity, frame A z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 47 -->
     <ScalarVariable name="nav.yaw" valueReference="68" description="Measured heading of the latest available measurement (true yaw + noise nav.sigma_yaw, not extrapolated; as the landing&apos;s yaw actuator uses it); 0 while nav.valid is false" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 48 -->
     <ScalarVariable name="nav.t_sample" valueReference="67" description="Time the latest available measurement was taken (master time)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 49 -->
     <ScalarVariable name="wind.headwind" valueReference="70" description="Headwind at frame A&apos;s origin (the mean interface point): minus the air velocity&apos;s x. Connect to ElektRail wind.headwind" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 50 -->
     <ScalarVariable name="wind.u_x" valueReference="71" description="Air velocity at the aircraft, frame A x (mean + turbulence + gust)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 51 -->
     <ScalarVariable name="wind.u_y" valueReference="72" description="Air velocity at the aircraft, frame A y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 52 -->
     <ScalarVariable name="wind.u_z" valueReference="73" description="Air velocity at the aircraft, frame A z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies=""/>
@@ -275,11 +284,11 @@
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
       <Unknown index="28"/>
       <Unknown index="29"/>
       <Unknown index="30"/>
@@ -302,6 +311,9 @@
       <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

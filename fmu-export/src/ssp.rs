@@ -12,7 +12,9 @@
 //! (`nav.*`) and headwind and PlatformMotion's 6-DOF rigid motion
 //! (`platform.*`) drive ElektRail's landing mode (`operation = 3`: the
 //! landing's synchronisation controller and capture judgement), whose
-//! `wave_off` drives UavApproach's. The bindings make the three FMUs the
+//! `wave_off` and step schedule (`landing.planned`, `landing.fine_from`,
+//! `landing.window_end`: the aircraft steps on the landing's grid) drive
+//! UavApproach's. The bindings make the three FMUs the
 //! landing's: the same seed (PlatformMotion through `sea.landing_seed`), the
 //! same rail point on both PlatformMotion and ElektRail, the same wind
 //! profile on both UavApproach and ElektRail, and `solver.rtol` = the
@@ -83,7 +85,8 @@ const PLATFORM_TO_ELEKTRAIL: [&str; 18] = [
 /// The connections of the offshore-landing system (each output to the
 /// input of the same name): UavApproach → ElektRail `uav.*`, `nav.*`,
 /// `wind.headwind`; PlatformMotion → ElektRail `platform.*`; ElektRail →
-/// UavApproach `wave_off`.
+/// UavApproach `wave_off` and the step schedule `landing.planned`,
+/// `landing.fine_from`, `landing.window_end` ([`ELEKTRAIL_TO_UAV`]).
 pub fn connections() -> Vec<Connection> {
     let mut c: Vec<Connection> = UAV_TO_ELEKTRAIL
         .iter()
@@ -95,9 +98,22 @@ pub fn connections() -> Vec<Connection> {
             .iter()
             .map(|n| ("PlatformMotion", *n, "ElektRail", *n)),
     );
-    c.push(("ElektRail", "wave_off", "UavApproach", "wave_off"));
+    c.extend(
+        ELEKTRAIL_TO_UAV
+            .iter()
+            .map(|n| ("ElektRail", *n, "UavApproach", *n)),
+    );
     c
 }
+
+/// ElektRail's outputs UavApproach takes: the wave-off command and the
+/// landing's step schedule (the aircraft steps on the landing's grid).
+pub const ELEKTRAIL_TO_UAV: [&str; 4] = [
+    "wave_off",
+    "landing.planned",
+    "landing.fine_from",
+    "landing.window_end",
+];
 
 /// The landing seed the system is bound to (`elektrail land --seed`'s default).
 pub const SEED: i32 = 11;

@@ -11,16 +11,13 @@
 //! another engineer the same session; wiring that FMU in here is the SSP's
 //! next step, not done).
 //!
-//! Tolerance (docs/fmi-layer.md, "ElektRail landing mode"): the release
-//! planning and the judgement run on the landing's own step grid, so the
-//! coupled run differs from `land` by (a) the aircraft extrapolated inside a
-//! communication step with its velocity (≤ ½ a H²), (b) UavApproach's
-//! aircraft integrated on min(H, 40 ms) steps instead of the landing's
-//! 40/20/5 ms: its flare starts at a different step end, the dominant term
-//! (MARGIN_TOL below), (c) the carriage and the actuators sub-stepped at the
-//! communication points, (d) the exact platform motion instead of the
-//! landing's 0.2 s deck nodes (≤ 2.4e-7 m).
+//! Tolerance: `coupling_tolerance` (docs/fmi-layer.md, "Coupling
+//! tolerance"), derived from the communication step and the run's own
+//! largest changes over one step.
 mod common;
+mod coupling_tolerance;
+
+use coupling_tolerance::{derived_tolerance, sum, worst_ratio, Changes, SERIES};
 
 use elektrail_fmu::models::elektrail_landing::{first_failed_code, MARGIN_KEYS, MARGIN_NOT_JUDGED};
 use elektrail_fmu::models::{self, ModelEntry};
@@ -88,15 +85,18 @@ impl Fmu {
     }
 }
 
-/// The coupled landing's outputs at the end.
+/// The coupled landing's outputs at the end, and the changes the tolerance
+/// is derived from.
 #[derive(Debug)]
 struct Coupled {
+    h: f64,
     result: i32,
     first_failed: i32,
     margins: [f64; 12],
     stop_x: f64,
     capture_time: f64,
     wave_off: bool,
+    changes: Changes,
 }
 
 fn barge(hs: f64) -> PlatformMotionConfig {
@@ -152,6 +152,7 @@ fn run_coupled(inp: &LandingInputs, seed: u64, h: f64) -> Coupled {
     er.init();
 
     let n_max = (30.0 / h).round() as u64;
+    let mut changes = Changes::new(h);
     for k in 0..n_max {
         let t = k as f64 * h;
         // outputs at t -> inputs (Jacobi), then both step
@@ -175,8 +176,18 @@ fn run_coupled(inp: &LandingInputs, seed: u64, h: f64) -> Coupled {
             er.set(&format!("platform.{d}_rate"), m.vel[i]);
             er.set(&format!("platform.{d}_acc"), m.acc[i]);
         }
-        let wo = er.get("wave_off");
-        ua.set("wave_off", wo);
+        for n in elektrail_fmu::ssp::ELEKTRAIL_TO_UAV {
+            let x = er.get(n);
+            ua.set(n, x);
+        }
+        changes.note(
+            t,
+            er.get("landing.fine_from"),
+            er.get("landing.window_end"),
+            ua.get("nav.valid") == 1.0,
+            SERIES.map(|n| ua.get(n)),
+            m.acc,
+        );
         let next = (k + 1) as f64 * h;
         ua.inst.do_step(t, next - t, true).unwrap();
         er.inst.do_step(t, next - t, true).unwrap();
@@ -189,12 +200,14 @@ fn run_coupled(inp: &LandingInputs, seed: u64, h: f64) -> Coupled {
         *m = er.get(&format!("landing.margin.{}", c.key()));
     }
     Coupled {
+        h,
         result: er.get("landing.result") as i32,
         first_failed: er.get("landing.first_failed") as i32,
         margins,
         stop_x: er.get("landing.stop_x"),
         capture_time: er.get("landing.capture_time"),
         wave_off: er.get("wave_off") != 0.0,
+        changes,
     }
 }
 
@@ -221,20 +234,6 @@ fn record_margins(r: &LandingRecord) -> [f64; 12] {
     m
 }
 
-/// Tolerance on every margin between the coupled run and `land`, and
-/// between the 1 ms and 20 ms coupled runs (docs/fmi-layer.md, "ElektRail
-/// landing mode"): the controller's decisions are on the landing's grid, so
-/// what remains is dominated by the aircraft, whose flare starts at
-/// UavApproach's internal step ends (min(H, 40 ms)) instead of the landing's
-/// 40/20 ms steps: a start shifted by Δt ≤ 40 ms changes the ground speed by
-/// a_x Δt (a_x ≈ 3 m/s² in the flare: ≤ 0.12 m/s), v_sync and the relative
-/// state at the capture with it, ≤ 0.12/0.5 = 0.24 of the dvx margin.
-/// Measured envelope (7 landings × 2 steps): 0.26; asserted 0.3.
-const MARGIN_TOL: f64 = 0.3;
-/// ... and on the stop position [m] (the same v_sync shift over the BLLS
-/// deceleration; measured ≤ 0.044 m).
-const STOP_TOL_M: f64 = 0.05;
-
 #[test]
 fn coupled_landing_mode_is_the_landing_at_1_and_20_ms() {
     let cases: Vec<(&str, LandingInputs, Vec<u64>)> = vec![
@@ -255,57 +254,78 @@ fn coupled_landing_mode_is_the_landing_at_1_and_20_ms() {
             vec![1, 2, 3, 4],
         ),
     ];
-    let (mut vs_land, mut vs_step) = ((0.0f64, 0.0f64), (0.0f64, 0.0f64));
+    let (mut worst_land, mut worst_step) = ((0.0f64, ""), (0.0f64, ""));
+    let mut failed = 0;
     for (name, inp, seeds) in &cases {
         for &seed in seeds {
             let rec = land(inp, seed).unwrap();
+            failed += (rec.result == Outcome::Failed) as usize;
             let want = record_margins(&rec);
-            let runs: Vec<Coupled> = [0.001, 0.02]
+            let runs: Vec<Coupled> = [0.001, 0.005, 0.02]
                 .into_iter()
                 .map(|h| run_coupled(inp, seed, h))
                 .collect();
-            for (c, h) in runs.iter().zip([0.001, 0.02]) {
+            let tols: Vec<[f64; 12]> = runs
+                .iter()
+                .map(|c| derived_tolerance(&c.changes, &rec))
+                .collect();
+            for (c, tol) in runs.iter().zip(&tols) {
+                let h = c.h;
                 let dm = margin_diff(&c.margins, &want);
-                let ds = (c.stop_x - rec.stop_x_m).abs();
+                let (ratio, key) = worst_ratio(&c.margins, &want, tol);
                 println!(
-                    "{name} seed {seed} h {h}: land {:?} {:?} stop {:.6} capture {:?}; FMU result {} first_failed {} stop {:.6} capture {:.4} wave_off {}; max |Δ margin| {dm:.3e}, |Δ stop| {ds:.3e} m",
-                    rec.result, rec.first_failed, rec.stop_x_m, rec.capture_time_s,
-                    c.result, c.first_failed, c.stop_x, c.capture_time, c.wave_off
+                    "{name} seed {seed} H {h}: land {:?} {:?} stop {:.6}; FMU result {} first_failed {} stop {:.6} capture {:.4} wave_off {}; max |Δ margin| {dm:.2e}, |Δ stop| {:.2e} m; worst |Δ|/tolerance {ratio:.3} ({key}); tolerance dx {:.1e} dvx {:.1e} sink {:.1e} dz {:.1e} dyaw {:.1e} stop {:.1e}",
+                    rec.result, rec.first_failed, rec.stop_x_m,
+                    c.result, c.first_failed, c.stop_x, c.capture_time, c.wave_off,
+                    (c.stop_x - rec.stop_x_m).abs(), tol[0], tol[2], tol[3], tol[4], tol[5], tol[8]
                 );
                 assert_eq!(
                     c.result,
                     result_code(&rec),
-                    "{name} seed {seed} h {h}: result"
+                    "{name} seed {seed} H {h}: result"
                 );
                 assert_eq!(
                     c.first_failed,
                     first_failed_code(rec.first_failed.as_deref()),
-                    "{name} seed {seed} h {h}: first_failed"
+                    "{name} seed {seed} H {h}: first_failed"
                 );
                 assert_eq!(
                     c.wave_off, rec.wave_off,
-                    "{name} seed {seed} h {h}: wave_off"
+                    "{name} seed {seed} H {h}: wave_off"
                 );
-                vs_land = (vs_land.0.max(dm), vs_land.1.max(ds));
+                assert!(
+                    ratio <= 1.0,
+                    "{name} seed {seed} H {h}: {key} differs by {ratio} of its derived tolerance"
+                );
+                if ratio > worst_land.0 {
+                    worst_land = (ratio, key);
+                }
             }
-            let (a, b) = (&runs[0], &runs[1]);
+            // 1 ms against 20 ms: within the sum of both tolerances (each is a
+            // bound on the distance to the same landing)
+            let (a, b) = (&runs[0], &runs[2]);
             assert_eq!((a.result, a.first_failed), (b.result, b.first_failed));
-            let dm = margin_diff(&a.margins, &b.margins);
-            let ds = (a.stop_x - b.stop_x).abs();
+            let both = sum(&tols[0], &tols[2]);
+            let (ratio, key) = worst_ratio(&a.margins, &b.margins, &both);
             println!(
-                "{name} seed {seed}: 1 ms vs 20 ms max |Δ margin| {dm:.3e}, |Δ stop| {ds:.3e} m"
+                "{name} seed {seed}: 1 ms vs 20 ms max |Δ margin| {:.2e}, |Δ stop| {:.2e} m, worst |Δ|/tolerance {ratio:.3} ({key})",
+                margin_diff(&a.margins, &b.margins),
+                (a.stop_x - b.stop_x).abs()
             );
-            vs_step = (vs_step.0.max(dm), vs_step.1.max(ds));
+            assert!(
+                ratio <= 1.0,
+                "{name} seed {seed}: 1 ms vs 20 ms {key}: {ratio}"
+            );
+            if ratio > worst_step.0 {
+                worst_step = (ratio, key);
+            }
         }
     }
+    assert!(failed >= 1, "a failing landing among the cases");
     println!(
-        "worst vs land: |Δ margin| {:.3e}, |Δ stop| {:.3e} m; worst 1 ms vs 20 ms: |Δ margin| {:.3e}, |Δ stop| {:.3e} m (tolerances {MARGIN_TOL}, {STOP_TOL_M} m)",
-        vs_land.0, vs_land.1, vs_step.0, vs_step.1
+        "worst |Δ margin|/derived tolerance: vs land {:.3} ({}), 1 ms vs 20 ms {:.3} ({})",
+        worst_land.0, worst_land.1, worst_step.0, worst_step.1
     );
-    for (what, (dm, ds)) in [("vs land", vs_land), ("1 ms vs 20 ms", vs_step)] {
-        assert!(dm <= MARGIN_TOL, "{what}: margins differ by {dm}");
-        assert!(ds <= STOP_TOL_M, "{what}: stop differs by {ds} m");
-    }
 }
 
 mod bad_calls {

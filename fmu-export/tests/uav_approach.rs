@@ -140,6 +140,12 @@ fn on_the_landing_grid_the_fmu_is_the_landings_aircraft() {
                         .into_iter()
                         .find(|h| t + h == r.t_s)
                         .unwrap_or_else(|| panic!("no landing step from {t} to {}", r.t_s));
+                    // the schedule ElektRail's landing.* outputs give for this step
+                    s.set("landing.planned", &Value::Boolean(h != c.dt_approach_s))
+                        .unwrap();
+                    if h == c.dt_window_s {
+                        s.set("landing.fine_from", &Value::Real(t)).unwrap();
+                    }
                     s.do_step(t, h).unwrap();
                     t += h;
                     for (name, want) in [
@@ -233,6 +239,12 @@ fn campaign_seeds_beyond_32_bits_through_seed_u64() {
                     .into_iter()
                     .find(|h| t + h == r.t_s)
                     .unwrap_or_else(|| panic!("no landing step from {t} to {}", r.t_s));
+                // the schedule ElektRail's landing.* outputs give for this step
+                s.set("landing.planned", &Value::Boolean(h != c.dt_approach_s))
+                    .unwrap();
+                if h == c.dt_window_s {
+                    s.set("landing.fine_from", &Value::Real(t)).unwrap();
+                }
                 s.do_step(t, h).unwrap();
                 t += h;
                 for (name, want) in [
@@ -305,6 +317,100 @@ fn campaign_seeds_beyond_32_bits_through_seed_u64() {
         init(&s, &[]);
         assert_eq!(s.get_string("seed_u64").unwrap(), "");
     });
+
+/// The aircraft on the landing's own grid whatever the communication step:
+/// stepped at H = 1 ms and 5 ms (both divide every grid step) with the step
+/// schedule a landing-mode ElektRail outputs (`landing.planned` after the
+/// grid point the release was planned at, `landing.fine_from` at the first
+/// fine grid point), the FMU's `uav.*` and `nav.*` at every grid point equal
+/// `land_with_trace`'s aircraft bit for bit until the window opens; between
+/// grid points they are the interpolation (the aircraft is at its next grid
+/// point, at most one grid step ahead). Calm and a turbulent 8 m/s headwind.
+#[test]
+fn any_dividing_communication_step_keeps_the_landings_grid() {
+    for base in [
+        Params::default(),
+        Params {
+            w20_m_s: 8.0,
+            turbulence: true,
+            ..Params::default()
+        },
+    ] {
+        for seed in [11, 3] {
+            let p = Params { seed, ..base };
+            let inp = p.landing_inputs();
+            let c = inp.coupling;
+            let (rec, trace) = land_with_trace(&inp, seed as u64).unwrap();
+            let until = rec.window_start_s.unwrap_or(f64::INFINITY);
+            let rows: Vec<_> = trace.iter().filter(|r| r.t_s < until).collect();
+            // the grid point the release was planned at (the last 40 ms step
+            // before the first 20 ms one starts there) and the first fine one
+            let step = |k: usize| rows[k].t_s - if k == 0 { 0.0 } else { rows[k - 1].t_s };
+            let k20 = (1..rows.len())
+                .find(|&k| (step(k) - c.dt_s).abs() < 1e-9)
+                .expect("a planned step");
+            let t_plan = rows[k20 - 2].t_s;
+            let t_fine = (1..rows.len())
+                .find(|&k| (step(k) - c.dt_window_s).abs() < 1e-9)
+                .map_or(1e300, |k| rows[k - 1].t_s);
+            for h in [0.001, 0.005] {
+                let mut ua = UavApproach::new(None);
+                for (n, v) in starts(&p) {
+                    let vr = UavApproach::variables()
+                        .iter()
+                        .find(|x| x.name == n)
+                        .unwrap()
+                        .value_reference;
+                    match v {
+                        Value::Real(x) => ua.set_real(vr, x).unwrap(),
+                        Value::Integer(x) => ua.set_integer(vr, x).unwrap(),
+                        Value::Boolean(x) => ua.set_boolean(vr, x).unwrap(),
+                        _ => unreachable!(),
+                    }
+                }
+                ua.enter_initialization(0.0);
+                ua.exit_initialization(0.0).unwrap();
+                let (mut k, mut matched) = (0u64, 0usize);
+                let mut next_row = 0;
+                while next_row < rows.len() {
+                    let t = k as f64 * h;
+                    ua.set_boolean(vr::PLANNED, t > t_plan + 1e-9).unwrap();
+                    ua.set_real(vr::FINE_FROM, if t > t_plan { t_fine } else { 1e300 })
+                        .unwrap();
+                    ua.do_step(t, h).unwrap();
+                    k += 1;
+                    let t1 = k as f64 * h;
+                    let r = rows[next_row];
+                    if (t1 - r.t_s).abs() < 1e-9 {
+                        for (v, want) in [
+                            (vr::X, r.uav_x_m),
+                            (vr::Y, r.uav_y_m),
+                            (vr::Z, r.uav_z_m),
+                            (vr::VX, r.uav_vx_m_s),
+                            (vr::VZ, r.uav_vz_m_s),
+                        ] {
+                            let got = ua.get_real(v).unwrap();
+                            assert!(
+                                got.to_bits() == want.to_bits(),
+                                "seed {seed} w20 {} H {h}: vr {v} at t = {}: FMU {got}, land {want}",
+                                p.w20_m_s,
+                                r.t_s
+                            );
+                        }
+                        matched += 1;
+                        next_row += 1;
+                    } else {
+                        assert!(t1 < r.t_s, "comm point {t1} passed grid point {}", r.t_s);
+                    }
+                }
+                println!(
+                    "seed {seed} w20 {} H {h}: {matched} grid points bit-identical (plan at {t_plan:.3} s, fine from {t_fine:.3} s)",
+                    p.w20_m_s
+                );
+                assert_eq!(matched, rows.len());
+            }
+        }
+    }
 }
 
 /// wave_off = true: the autopilot climbs away (mode 3, climbing within 3 s);

@@ -162,26 +162,35 @@ impl DeckSampler {
         let k = (u as usize).min(10_000_000);
         let s = (u - k as f64).clamp(0.0, 1.0);
         let (a, b) = (self.node(k), self.node(k + 1));
-        let h = self.node_s;
-        let (w, dw, ddw) = hermite5(s);
-        let mut out = RigidMotion::default();
-        for i in 0..6 {
-            let c = [
-                a.disp[i],
-                h * a.vel[i],
-                h * h * a.acc[i],
-                b.disp[i],
-                h * b.vel[i],
-                h * h * b.acc[i],
-            ];
-            let dot = |w: &[f64; 6]| w.iter().zip(&c).map(|(w, c)| w * c).sum::<f64>();
-            out.disp[i] = dot(&w);
-            out.vel[i] = dot(&dw) / h;
-            out.acc[i] = dot(&ddw) / (h * h);
-        }
+        let out = hermite5_between(&a, &b, self.node_s, s);
         self.last = Some((t, out));
         out
     }
+}
+
+/// The rigid motion at fraction `s` ∈ [0, 1] of an interval of length `h`
+/// [s] between the motions `a` and `b` at its ends: the quintic Hermite
+/// interpolant of displacement, velocity and acceleration (exact for
+/// quintics; error O(h⁶) in displacement). The deck sampler's nodes and a
+/// co-simulation's communication points ([`crate::landing_controller::ExtrapolatedMotion`]).
+pub(crate) fn hermite5_between(a: &RigidMotion, b: &RigidMotion, h: f64, s: f64) -> RigidMotion {
+    let (w, dw, ddw) = hermite5(s);
+    let mut out = RigidMotion::default();
+    for i in 0..6 {
+        let c = [
+            a.disp[i],
+            h * a.vel[i],
+            h * h * a.acc[i],
+            b.disp[i],
+            h * b.vel[i],
+            h * h * b.acc[i],
+        ];
+        let dot = |w: &[f64; 6]| w.iter().zip(&c).map(|(w, c)| w * c).sum::<f64>();
+        out.disp[i] = dot(&w);
+        out.vel[i] = dot(&dw) / h;
+        out.acc[i] = dot(&ddw) / (h * h);
+    }
+    out
 }
 
 /// Geometry of the rail on the deck: where the capture zone is and how high

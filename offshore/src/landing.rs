@@ -165,12 +165,6 @@ impl<S: RigidMotionSource> Platform<S> {
         &mut self.sampler
     }
 
-    /// Replace the motion source (and forget the last answer).
-    pub fn replace_source(&mut self, sampler: S) {
-        self.sampler = sampler;
-        self.last = None;
-    }
-
     /// Deck at the carriage (rail x, speed v) at time t.
     pub fn at(&mut self, t: f64, x: f64, v: f64) -> (RigidMotion, DeckPoint) {
         let key = [t, x, v];

@@ -136,21 +136,81 @@ impl RigidMotionSource for DeckSampler {
     }
 }
 
-/// The rigid motion known at one instant `t0`, extrapolated to `t` with its
+/// The rigid motion a co-simulation master passes at its communication
+/// points: the latest (`t0`, `at_t0`) extrapolated to later `t` with its
 /// velocity and acceleration (second-order Taylor: disp + vel τ + ½ acc τ²,
-/// vel + acc τ, acc held; τ = t − t0). What a co-simulation slave can do
-/// with the motion a master passes at the start of a communication step: the
-/// error is O(jerk τ³) in displacement (docs/fmi-layer.md).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// vel + acc τ, acc held; τ = t − t0; error O(jerk τ³) in displacement), and
+/// an earlier `t` between two communication points of the last
+/// [`MOTION_HISTORY_S`] interpolated by the quintic Hermite interpolant of
+/// the two (as the landing's deck sampler interpolates its nodes; error
+/// O(H⁶) for communication step H). The carriage's inputs are taken at the
+/// middle of its step, up to half a rail step before the latest
+/// communication point (docs/fmi-layer.md).
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct ExtrapolatedMotion {
-    /// Time the motion was given [s].
+    /// Time the latest motion was given [s].
     pub t0: f64,
     /// The motion at `t0`.
     pub at_t0: RigidMotion,
+    /// The earlier communication points (ascending, within
+    /// [`MOTION_HISTORY_S`] of `t0`); `given`: `at_t0` was passed (not the default).
+    past: Vec<(f64, RigidMotion)>,
+    given: bool,
+}
+
+/// How far back [`ExtrapolatedMotion`] keeps communication points [s]: the
+/// longest rail step (`coupling.dt_rail_s` ≤ 0.1 s; the carriage's mid-step
+/// inputs are at most half of it before its step's end), so they are
+/// interpolated whenever a communication point lies between them and the
+/// step's end.
+pub const MOTION_HISTORY_S: f64 = 0.1;
+
+/// Most communication points [`ExtrapolatedMotion`] keeps (0.1 s at 0.1 ms;
+/// the controller is cloned once per communication step).
+const MOTION_HISTORY_MAX: usize = 1000;
+
+impl ExtrapolatedMotion {
+    /// The motion `m` known at `t0` alone (no earlier communication points).
+    pub fn at(t0: f64, m: RigidMotion) -> Self {
+        let mut s = Self::default();
+        s.give(t0, m);
+        s
+    }
+
+    /// The motion `m` given at `t0` (the previous one, if later than
+    /// [`MOTION_HISTORY_S`] before `t0` and earlier than `t0`, is kept for
+    /// interpolation).
+    pub fn give(&mut self, t0: f64, m: RigidMotion) {
+        if self.given && self.t0 < t0 - 1e-12 {
+            self.past.push((self.t0, self.at_t0));
+        }
+        let keep_from = t0 - MOTION_HISTORY_S;
+        let drop = self.past.iter().take_while(|p| p.0 < keep_from).count();
+        let drop = drop.max(self.past.len().saturating_sub(MOTION_HISTORY_MAX));
+        self.past.drain(..drop);
+        if !self.given || self.t0 > t0 {
+            self.past.clear();
+        }
+        self.t0 = t0;
+        self.at_t0 = m;
+        self.given = true;
+    }
 }
 
 impl RigidMotionSource for ExtrapolatedMotion {
     fn rigid(&mut self, t: f64) -> RigidMotion {
+        if t < self.t0 {
+            // between two kept communication points: interpolated
+            let k = self.past.partition_point(|p| p.0 <= t);
+            if k > 0 {
+                let a = self.past[k - 1];
+                let b = self.past.get(k).copied().unwrap_or((self.t0, self.at_t0));
+                let h = b.0 - a.0;
+                if h > 0.0 {
+                    return crate::deck::hermite5_between(&a.1, &b.1, h, (t - a.0) / h);
+                }
+            }
+        }
         let tau = t - self.t0;
         let m = &self.at_t0;
         let mut out = *m;
@@ -317,6 +377,23 @@ fn relative(s: &AircraftSample, i: &InterfaceNow, capture_height: f64) -> Relati
     }
 }
 
+/// The state at the start of a step of the landing's grid that the whole
+/// grid step uses ([`LandingController::control`]): in `land` every step is
+/// a grid step; a master's communication points cut grid steps, and the cut
+/// steps use these values instead of their own, so the carriage, the motor
+/// command and the actuators see what `land` sees.
+#[derive(Clone, Copy, Debug, Default)]
+struct GridStart {
+    fine: bool,
+    after_window: bool,
+    attached: bool,
+    dk: DeckPoint,
+    ifs: InterfaceState,
+    ifn: InterfaceNow,
+    meas: Option<(Vector3<f64>, Vector3<f64>)>,
+    yaw_m: f64,
+}
+
 /// Window bookkeeping: when each criterion first failed, how long all held,
 /// the best instant.
 #[derive(Clone, Debug)]
@@ -453,6 +530,9 @@ pub struct LandingController<S: RigidMotionSource = DeckSampler> {
     rm: Option<RigidMotion>,
     /// The last navigation fix used and the time it was extrapolated to.
     last_fix: Option<(NavFix, f64)>,
+    /// What the current grid step's start decided (a cut step inside it
+    /// uses these, so that communication points move no decision).
+    grid0: GridStart,
     /// The carriage's inputs at its last advance (for outputs).
     carriage_inputs: Inputs,
     /// At the last judged instant: the deck at the carriage and the interface.
@@ -577,6 +657,7 @@ impl<S: RigidMotionSource> LandingController<S> {
             attached0: false,
             rm: None,
             last_fix: None,
+            grid0: GridStart::default(),
             carriage_inputs: Inputs::default(),
             dk1: DeckPoint::default(),
             deck_known: false,
@@ -607,19 +688,17 @@ impl<S: RigidMotionSource> LandingController<S> {
     /// the planned step until the fine window steps, the rail step after the
     /// window).
     pub fn step_size(&self) -> f64 {
-        let c = &self.inp.coupling;
-        let t = self.t;
-        let window_end = self.run.as_ref().map_or(f64::INFINITY, |r| r.t_sync_end);
-        let fine = t >= self.fine_from - 1e-12 && t < window_end - 1e-12;
-        let after_window = t >= window_end - 1e-12;
-        if fine {
-            c.dt_window_s.min(window_end - t).max(1e-6)
-        } else if self.plan.is_none() {
-            c.dt_approach_s
-        } else if after_window {
-            c.dt_rail_s
-        } else {
-            c.dt_s
+        self.inp.coupling.step_at(self.t, &self.schedule())
+    }
+
+    /// Where the landing is in its step schedule at [`Self::time`] (what
+    /// [`Self::step_size`] depends on besides the time; ElektRail.fmu outputs
+    /// it so that UavApproach.fmu steps its aircraft on this grid).
+    pub fn schedule(&self) -> crate::scenario::StepSchedule {
+        crate::scenario::StepSchedule {
+            planned: self.plan.is_some(),
+            fine_from_s: self.fine_from,
+            window_end_s: self.run.as_ref().map_or(f64::INFINITY, |r| r.t_sync_end),
         }
     }
 
@@ -757,6 +836,21 @@ impl<S: RigidMotionSource> LandingController<S> {
         }
         let meas = fix.map(|m| (m.pos, m.vel));
         let yaw_m = fix.map_or(0.0, |m| m.yaw);
+        if on_grid {
+            self.grid0 = GridStart {
+                fine,
+                after_window,
+                attached,
+                dk,
+                ifs: *ifs,
+                ifn,
+                meas,
+                yaw_m,
+            };
+        }
+        let g0 = self.grid0;
+        self.after_window = g0.after_window;
+        let ifs = &mut self.ifs;
 
         // --- release planning (from the measured track and the deck at
         // planning time; release law in crate::sync) ---
@@ -836,10 +930,16 @@ impl<S: RigidMotionSource> LandingController<S> {
         if let Some(r) = self.run.as_mut() {
             let span = t1 - r.t;
             // spans ≤ dt_rail: advance now if the next step would exceed it
-            if fine || span >= c.dt_rail_s - 1e-9 || span + h > c.dt_rail_s + 1e-9 {
+            // outside the window only at the end of a step of the landing's
+            // grid, with the grid's step (a master's communication points cut
+            // grid steps but do not move the carriage's steps; in `land`
+            // every step is a grid step)
+            let grid_end = t1 >= t1g - GRID_EPS_S;
+            if grid_end && (g0.fine || span >= c.dt_rail_s - 1e-9 || span + hg > c.dt_rail_s + 1e-9)
+            {
                 let tm = r.t + 0.5 * span;
                 let (rmm, dm) = plat.at(tm, r.y[0] + 0.5 * span * r.y[1], r.y[1]);
-                let im = interface_now(&dm, ifs, cradle_pitch);
+                let im = interface_now(&dm, &g0.ifs, cradle_pitch);
                 let w_if = air.velocity_at(tm, &im.pos);
                 let mut env = Environment {
                     pitch: dm.rail.pitch_rad,
@@ -867,11 +967,14 @@ impl<S: RigidMotionSource> LandingController<S> {
                     }
                 }
                 if r.phase == RunPhase::Synchronisation {
-                    if let Some((xm, vm)) = meas {
+                    if let Some((xm, vm)) = g0.meas {
                         inputs.motor_external = true;
-                        inputs.motor_force_cmd =
-                            self.tracker
-                                .force(r, &inputs, xm.x - ifn.pos.x, vm.x - ifn.vel.x);
+                        inputs.motor_force_cmd = self.tracker.force(
+                            r,
+                            &inputs,
+                            xm.x - g0.ifn.pos.x,
+                            vm.x - g0.ifn.vel.x,
+                        );
                     }
                 }
                 let before = r.phase;
@@ -911,9 +1014,13 @@ impl<S: RigidMotionSource> LandingController<S> {
             }
         }
 
-        // --- actuators: track the measured aircraft while it flies ---
-        if self.run.is_some() && !attached && !after_window {
-            if let Some((xm, vm)) = meas {
+        // --- actuators: track the measured aircraft while it flies; once per
+        // grid step, at its start, over the grid step (a release inside the
+        // grid step counts: in `land` it has happened by now) ---
+        let released = self.run.is_some() || self.pending_release.is_some();
+        if on_grid && released && !g0.attached && !g0.after_window {
+            let (dk, yaw_m, h) = (g0.dk, g0.yaw_m, hg);
+            if let Some((xm, vm)) = g0.meas {
                 let ia = &self.inp.interface;
                 // position feedback + measured relative velocity feed-forward
                 ifs.lateral
@@ -1398,7 +1505,7 @@ mod tests {
         let (_, d0) = ctl.plat.at(0.0, 5.0, 1.0);
         let mut m = RigidMotion::default();
         m.disp[2] = 3.0;
-        *ctl.motion_source_mut() = ExtrapolatedMotion { t0: 0.0, at_t0: m };
+        *ctl.motion_source_mut() = ExtrapolatedMotion::at(0.0, m);
         let (m1, d1) = ctl.plat.at(0.0, 5.0, 1.0);
         assert_eq!(m1.disp[2], 3.0);
         assert!(
@@ -1407,6 +1514,40 @@ mod tests {
             d1.pos[2],
             d0.pos[2]
         );
+    }
+
+    /// Between two communication points the platform's motion is the
+    /// quintic Hermite interpolant of the two (a quintic heave is reproduced
+    /// to rounding), after the latest one the second-order extrapolation;
+    /// points older than MOTION_HISTORY_S are dropped.
+    #[test]
+    fn extrapolated_motion_interpolates_between_communication_points() {
+        // heave z(t) = t^5 - 2 t^3 + t
+        let at = |t: f64| {
+            let mut m = RigidMotion::default();
+            m.disp[2] = t.powi(5) - 2.0 * t.powi(3) + t;
+            m.vel[2] = 5.0 * t.powi(4) - 6.0 * t * t + 1.0;
+            m.acc[2] = 20.0 * t.powi(3) - 12.0 * t;
+            m
+        };
+        let mut src = ExtrapolatedMotion::default();
+        for k in 0..=10 {
+            let t = 0.02 * k as f64;
+            src.give(t, at(t));
+        }
+        assert_eq!(src.past.len(), 5, "0.1 s kept before t0 = 0.2 s");
+        for t in [0.105, 0.131, 0.1999] {
+            let (got, want) = (src.rigid(t), at(t));
+            assert!((got.disp[2] - want.disp[2]).abs() < 1e-14, "{t}: {got:?}");
+            assert!((got.vel[2] - want.vel[2]).abs() < 1e-12);
+            assert!((got.acc[2] - want.acc[2]).abs() < 1e-10);
+        }
+        let m0 = at(0.2);
+        let got = src.rigid(0.21);
+        let want = m0.disp[2] + 0.01 * m0.vel[2] + 0.5e-4 * m0.acc[2];
+        assert_eq!(got.disp[2], want, "extrapolated after t0");
+        // before the kept points: extrapolated from t0 too
+        assert_eq!(src.rigid(0.05).acc[2], m0.acc[2]);
     }
 
     /// Review finding: with a tether under tension, the free aircraft's
@@ -1431,9 +1572,10 @@ mod tests {
         let mut m = RigidMotion::default();
         m.disp[2] = heave;
         m.vel[2] = heave_rate;
-        let src = ExtrapolatedMotion { t0: 0.0, at_t0: m };
+        let src = ExtrapolatedMotion::at(0.0, m);
         let rail = wave_motion::RailConfig::default();
-        let mut ctl = LandingController::with_motion_source(inp.clone(), 1, src, rail).unwrap();
+        let mut ctl =
+            LandingController::with_motion_source(inp.clone(), 1, src.clone(), rail).unwrap();
         assert!(ctl.run.is_none(), "on the approach");
         let pos = Vector3::new(-150.0, 1.0, 8.0);
         let vel = Vector3::new(25.0, 0.0, -1.0);
@@ -1530,10 +1672,7 @@ impl LandingController<ExtrapolatedMotion> {
         finite_input("platform.acc", &u.platform.acc)?;
         let t0 = self.t;
         let t_end = t0 + big_h;
-        self.plat.replace_source(ExtrapolatedMotion {
-            t0,
-            at_t0: u.platform,
-        });
+        self.plat.source_mut().give(t0, u.platform);
         let air = HeadwindWithShear {
             headwind_origin_m_s: u.headwind_origin_m_s,
             wind,

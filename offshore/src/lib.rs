@@ -43,4 +43,4 @@ pub use landing::{land, land_with_trace};
 pub use launch::{launch, launch_with_trace, LaunchInputs, LaunchRecord};
 pub use record::{LandingRecord, Outcome, TracePhase, TraceRow};
 pub use replay::{Replay, ReplayError};
-pub use scenario::{ApproachSetup, Coupling, LandingInputs, Seeds, TetherAnchor};
+pub use scenario::{ApproachSetup, Coupling, LandingInputs, Seeds, StepSchedule, TetherAnchor};

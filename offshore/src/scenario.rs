@@ -102,6 +102,33 @@ impl Default for Coupling {
 /// `t_max_s` 600 s at 1e-5 s steps would be 6e7 steps.
 pub const MAX_COUPLING_STEPS: f64 = 5e6;
 
+/// Where the landing is in its step schedule: the carriage-side state the
+/// landing's coupling step depends on ([`Coupling::step_at`]). The landing's
+/// controller reports it (`LandingController::schedule`); ElektRail.fmu's
+/// landing mode outputs it (`landing.planned`, `landing.fine_from`,
+/// `landing.window_end`) so that UavApproach.fmu steps its aircraft on the
+/// landing's own grid by the same rule.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepSchedule {
+    /// The release has been planned (the first stroke plan exists).
+    pub planned: bool,
+    /// The fine window steps start here [s] (+∞ until the release).
+    pub fine_from_s: f64,
+    /// The synchronisation window ends here [s] (+∞ until it has opened).
+    pub window_end_s: f64,
+}
+
+impl Default for StepSchedule {
+    /// The approach: no plan, no window (every step is `dt_approach_s`).
+    fn default() -> Self {
+        Self {
+            planned: false,
+            fine_from_s: f64::INFINITY,
+            window_end_s: f64::INFINITY,
+        }
+    }
+}
+
 impl Coupling {
     /// A fine reference: 2 ms / 0.5 ms / 2 ms steps, rtol 1e-10, deck at full rate.
     pub fn reference() -> Self {
@@ -113,6 +140,26 @@ impl Coupling {
             rtol: 1e-10,
             deck_node_s: 0.0,
             t_max_s: 120.0,
+        }
+    }
+
+    /// The landing's coupling step from time `t` [s] in schedule `s`: the
+    /// approach step until the release is planned, the planned step until
+    /// the fine window steps (shortened to end at the window's end), the rail
+    /// step after the window. The one rule `land` (through
+    /// `LandingController::step_size`) and UavApproach.fmu step on.
+    pub fn step_at(&self, t: f64, s: &StepSchedule) -> f64 {
+        let window_end = s.window_end_s;
+        let fine = t >= s.fine_from_s - 1e-12 && t < window_end - 1e-12;
+        let after_window = t >= window_end - 1e-12;
+        if fine {
+            self.dt_window_s.min(window_end - t).max(1e-6)
+        } else if !s.planned {
+            self.dt_approach_s
+        } else if after_window {
+            self.dt_rail_s
+        } else {
+            self.dt_s
         }
     }
 
@@ -421,6 +468,31 @@ impl Seeds {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The landing's step rule: approach until planned, the planned step,
+    /// the window step from `fine_from` (shortened to end at the window's
+    /// end), the rail step after the window.
+    #[test]
+    fn step_schedule_rule() {
+        let c = Coupling::default();
+        let mut s = StepSchedule::default();
+        assert_eq!(c.step_at(3.0, &s), c.dt_approach_s);
+        s.planned = true;
+        assert_eq!(c.step_at(3.0, &s), c.dt_s);
+        s.fine_from_s = 7.8;
+        assert_eq!(c.step_at(7.78, &s), c.dt_s);
+        assert_eq!(c.step_at(7.8, &s), c.dt_window_s);
+        s.window_end_s = 8.002;
+        assert!(
+            (c.step_at(8.0, &s) - 0.002).abs() < 1e-12,
+            "shortened to the end"
+        );
+        assert_eq!(c.step_at(8.002, &s), c.dt_rail_s);
+        // within 1e-12 s of the end: after the window; a short remainder is at least 1 µs
+        assert_eq!(c.step_at(8.002 - 1e-13, &s), c.dt_rail_s);
+
+        assert_eq!(c.step_at(8.002 - 1e-7, &s), 1e-6);
+    }
 
     #[test]
     fn seeds_are_distinct_and_stable() {

@@ -82,6 +82,9 @@ pub mod vr {
     pub const LANDING_CAPTURE_TIME: u32 = 162;
     pub const LANDING_STOP_X: u32 = 163;
     pub const WAVE_OFF: u32 = 164;
+    pub const LANDING_PLANNED: u32 = 165;
+    pub const LANDING_FINE_FROM: u32 = 166;
+    pub const LANDING_WINDOW_END: u32 = 167;
     pub const LANDING_MARGIN: u32 = 170; // .. LANDING_MARGIN + 11, MARGIN_KEYS order
 }
 
@@ -268,6 +271,9 @@ static VARIABLES: &[Variable] = &[
     lout!("landing.capture_time", vr::LANDING_CAPTURE_TIME, "s", "Landing mode: capture time, master time; -1 while none"),
     lout!("landing.stop_x", vr::LANDING_STOP_X, "m", "Landing mode: the carriage's rail position (its stop once landing.result > 0)"),
     Variable::boolean("wave_off", vr::WAVE_OFF).output().depends_on(&[]).description("Landing mode: the window closed without a capture (latched). Connect to UavApproach wave_off"),
+    Variable::boolean("landing.planned", vr::LANDING_PLANNED).output().depends_on(&[]).description("Landing mode: the release has been planned (the landing's step schedule, elektrail_offshore::StepSchedule). Connect to UavApproach landing.planned"),
+    lout!("landing.fine_from", vr::LANDING_FINE_FROM, "s", "Landing mode: master time from which the landing steps finely (coupling.dt_window_s; the step schedule), 1e300 while not yet known. Connect to UavApproach landing.fine_from"),
+    lout!("landing.window_end", vr::LANDING_WINDOW_END, "s", "Landing mode: master time the synchronisation window ends (the step schedule), 1e300 while not yet known. Connect to UavApproach landing.window_end"),
     lout!("landing.margin.dx_m", vr::LANDING_MARGIN, "1", "Landing mode: margin (tolerance - |value|)/tolerance of dx_m at the capture (or a wave-off's first failure), as the record; -1e300 (the record's -inf) while the window has not opened"),
     lout!("landing.margin.dy_m", vr::LANDING_MARGIN + 1, "1", "Landing mode: margin of dy_m, as the record"),
     lout!("landing.margin.dvx_m_s", vr::LANDING_MARGIN + 2, "1", "Landing mode: margin of dvx_m_s, as the record"),
@@ -575,6 +581,8 @@ impl ElektRail {
             }
             vr::LANDING_CAPTURE_TIME => o().capture_time,
             vr::LANDING_STOP_X => o().stop_x,
+            vr::LANDING_FINE_FROM => o().fine_from,
+            vr::LANDING_WINDOW_END => o().window_end,
             v if (vr::LANDING_MARGIN..vr::LANDING_MARGIN + MARGIN_KEYS.len() as u32)
                 .contains(&v) =>
             {
@@ -887,6 +895,7 @@ impl CoSimModel for ElektRail {
             vr::MOTOR_EXTERNAL => self.inputs.motor_external,
             vr::NAV_VALID => self.landing.inputs.nav_valid,
             vr::WAVE_OFF => self.landing.out().wave_off,
+            vr::LANDING_PLANNED => self.landing.out().planned,
             _ => return Err(format!("no Boolean variable with value reference {vr}")),
         })
     }

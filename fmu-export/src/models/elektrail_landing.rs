@@ -49,6 +49,12 @@ pub const FIRST_FAILED_CODES: [Criterion; 14] = [
 /// FMU outputs must be finite).
 pub const MARGIN_NOT_JUDGED: f64 = -1e300;
 
+/// `landing.fine_from` / `landing.window_end` while the instant is not yet
+/// known (the schedule's +∞; FMU outputs must be finite). UavApproach's
+/// inputs of the same names take it as "not yet" through the same rule
+/// ([`elektrail_offshore::Coupling::step_at`] compares times only).
+pub const SCHEDULE_NOT_YET: f64 = 1e300;
+
 /// The margins output as `landing.margin.<key>`, in value-reference order.
 pub const MARGIN_KEYS: [Criterion; 12] = Criterion::WITH_MARGIN;
 
@@ -181,10 +187,31 @@ pub struct LandingOut {
     pub capture_time: f64,
     pub stop_x: f64,
     pub wave_off: bool,
+    /// The landing's step schedule at the step's end
+    /// ([`LandingController::schedule`]): planned, and the fine-step start
+    /// and window end in master time ([`SCHEDULE_NOT_YET`] while unknown),
+    /// for UavApproach's `landing.*` inputs.
+    pub planned: bool,
+    pub fine_from: f64,
+    pub window_end: f64,
+}
+
+/// A schedule instant in master time, [`SCHEDULE_NOT_YET`] for +∞.
+fn schedule_time(t: f64, start_time: f64) -> f64 {
+    if t.is_finite() {
+        t + start_time
+    } else {
+        SCHEDULE_NOT_YET
+    }
 }
 
 impl LandingOut {
-    fn of(rec: &LandingRecord, finished: bool, start_time: f64) -> Self {
+    fn of(
+        rec: &LandingRecord,
+        finished: bool,
+        start_time: f64,
+        schedule: &elektrail_offshore::StepSchedule,
+    ) -> Self {
         let mut margins = [0.0; 12];
         for (m, c) in margins.iter_mut().zip(MARGIN_KEYS) {
             *m = rec
@@ -209,6 +236,9 @@ impl LandingOut {
             capture_time: rec.capture_time_s.map_or(-1.0, |t| t + start_time),
             stop_x: rec.stop_x_m,
             wave_off: rec.wave_off,
+            planned: schedule.planned,
+            fine_from: schedule_time(schedule.fine_from_s, start_time),
+            window_end: schedule_time(schedule.window_end_s, start_time),
         }
     }
 }
@@ -336,7 +366,7 @@ impl LandingMode {
 
     fn output(c: &Controller, start_time: f64) -> LandingOut {
         let finished = c.0.is_finished() || c.0.aborted() || c.0.timed_out();
-        LandingOut::of(&c.0.record(), finished, start_time)
+        LandingOut::of(&c.0.record(), finished, start_time, &c.0.schedule())
     }
 
     /// Rebuild the controller from the log (FMU state deserialisation).
@@ -405,6 +435,9 @@ impl LandingMode {
             capture_time: -1.0,
             stop_x: self.ctl.as_ref().map_or(0.0, |c| c.0.carriage_x()),
             wave_off: false,
+            planned: false,
+            fine_from: SCHEDULE_NOT_YET,
+            window_end: SCHEDULE_NOT_YET,
         })
     }
 }

@@ -21,12 +21,13 @@
 //! because the aircraft, wind and sensor are deterministic functions of the
 //! seed and the inputs (elektrail-aircraft's types are not serde types).
 
+use crate::models::elektrail_landing::SCHEDULE_NOT_YET;
 use crate::state_bytes::{ByteReader, ByteWriter};
 use crate::{CoSimModel, Variable};
 use elektrail_aircraft::{
     Aircraft, DispersionSigma, DrydenConfig, FlightMode, NavConfig, NavSensor, Wind, WindConfig,
 };
-use elektrail_offshore::{approach, LandingInputs, Seeds};
+use elektrail_offshore::{approach, Coupling, LandingInputs, Seeds, StepSchedule};
 use nalgebra::Vector3;
 
 /// Value references.
@@ -54,6 +55,9 @@ pub mod vr {
     pub const F_Y: u32 = 21;
     pub const F_Z: u32 = 22;
     pub const WAVE_OFF: u32 = 23;
+    pub const PLANNED: u32 = 24;
+    pub const FINE_FROM: u32 = 25;
+    pub const WINDOW_END: u32 = 26;
     pub const X: u32 = 40;
     pub const Y: u32 = 41;
     pub const Z: u32 = 42;
@@ -109,7 +113,7 @@ static VARIABLES: &[Variable] = &[
     Variable::boolean("wind.turbulence", vr::TURBULENCE).parameter().start_boolean(false).description("Dryden turbulence (MIL-HDBK-1797 low altitude), as elektrail land --turbulence"),
     Variable::real("wind.sigma_w", vr::SIGMA_W).parameter().start_real(0.0).unit("m/s").min(0.0).max(10.0).description("Vertical turbulence intensity sigma_w, 0 ... 10 m/s; 0 = 0.1 W20 (the MIL-HDBK-1797 rule, elektrail land without --sigma-w)"),
     Variable::real("wind.origin_height", vr::ORIGIN_HEIGHT).parameter().start_real(10.0).unit("m").min(0.5).max(200.0).description("Height of frame A's origin (the mean interface point) above the ground or sea, 0.5 ... 200 m, for the shear profile and the Dryden scales: 10 m on fixed ground (elektrail land without a sea); with a sea set rail.z + interface height (15 + 1 m by default), as the landing does"),
-    Variable::real("solver.dt_max", vr::DT_MAX).parameter().start_real(0.04).unit("s").min(1e-4).max(0.1).description("Largest internal step, 1e-4 ... 0.1 s: each communication step is split into equal steps of at most this (0.04 s = the landing's approach step)"),
+    Variable::real("solver.dt_max", vr::DT_MAX).parameter().start_real(0.04).unit("s").min(1e-4).max(0.1).description("The aircraft's step on the approach, 1e-4 ... 0.1 s (the landing's coupling.dt_approach_s, 0.04 s): the aircraft steps on the landing's own grid (elektrail_offshore::Coupling::step_at with the landing.* inputs; 0.02 s once planned, 0.005 s in the window, 0.05 s after it), independent of the communication step; outputs between grid points are interpolated"),
     Variable::real("approach.dispersion.x", vr::DISP_X).parameter().start_real(5.0).unit("m").min(0.0).max(250.0).description("sigma of the initial along-track offset, 0 ... 250 m (LandingInputs approach.dispersion.x_m; landing default 5 m, assumed)"),
     Variable::real("approach.dispersion.y", vr::DISP_Y).parameter().start_real(2.0).unit("m").min(0.0).max(25.0).description("sigma of the initial cross-track offset, 0 ... 25 m (approach.dispersion.y_m; default 2 m, assumed)"),
     Variable::real("approach.dispersion.z", vr::DISP_Z).parameter().start_real(1.0).unit("m").min(0.0).max(12.5).description("sigma of the initial height offset, 0 ... 12.5 m (approach.dispersion.z_m; default 1 m, assumed)"),
@@ -124,7 +128,10 @@ static VARIABLES: &[Variable] = &[
     Variable::real("tether.force_x", vr::F_X).input().start_real(0.0).unit("N").min(-F_MAX).max(F_MAX).description("External (tether) force on the aircraft, frame A x, held over the communication step"),
     Variable::real("tether.force_y", vr::F_Y).input().start_real(0.0).unit("N").min(-F_MAX).max(F_MAX).description("External (tether) force on the aircraft, frame A y (port)"),
     Variable::real("tether.force_z", vr::F_Z).input().start_real(0.0).unit("N").min(-F_MAX).max(F_MAX).description("External (tether) force on the aircraft, frame A z (up)"),
-    Variable::boolean("wave_off", vr::WAVE_OFF).input().start_boolean(false).description("Go around: once true at the start of a communication step, the autopilot leaves the approach and climbs holding the airspeed (latched; the landing commands it when the window closes without capture)"),
+    Variable::boolean("wave_off", vr::WAVE_OFF).input().start_boolean(false).description("Go around: once true at the start of a communication step, the autopilot leaves the approach from its next grid point and climbs holding the airspeed (latched; the landing commands it when the window closes without capture)"),
+    Variable::boolean("landing.planned", vr::PLANNED).input().start_boolean(false).description("The landing's step schedule: the release has been planned (steps of 0.02 s from the next grid point). Connect from ElektRail landing.planned; unconnected, the aircraft keeps the approach step solver.dt_max"),
+    Variable::real("landing.fine_from", vr::FINE_FROM).input().start_real(SCHEDULE_NOT_YET).unit("s").min(-1e9).max(SCHEDULE_NOT_YET).description("The landing's step schedule: master time of the first fine (0.005 s) step, 1e300 = not yet known. Connect from ElektRail landing.fine_from"),
+    Variable::real("landing.window_end", vr::WINDOW_END).input().start_real(SCHEDULE_NOT_YET).unit("s").min(-1e9).max(SCHEDULE_NOT_YET).description("The landing's step schedule: master time the synchronisation window ends (0.05 s steps after it), 1e300 = not yet known. Connect from ElektRail landing.window_end"),
     out!("uav.x", vr::X, "m", "Aircraft position, frame A x (negative before the capture point)"),
     out!("uav.y", vr::Y, "m", "Aircraft position, frame A y (port)"),
     out!("uav.z", vr::Z, "m", "Aircraft position, frame A z (up, 0 = the mean interface point)"),
@@ -213,6 +220,7 @@ impl Params {
             });
         }
         inp.wind = w;
+        inp.coupling.dt_approach_s = self.dt_max_s;
         inp
     }
 }
@@ -258,15 +266,135 @@ struct StepLog {
     h: f64,
     f: [f64; 3],
     wave_off: bool,
+    sched: Sched,
 }
 
-/// The running approach.
+/// The `landing.*` schedule inputs as set (master time).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Sched {
+    planned: bool,
+    fine_from: f64,
+    window_end: f64,
+}
+
+impl Default for Sched {
+    fn default() -> Self {
+        Self {
+            planned: false,
+            fine_from: SCHEDULE_NOT_YET,
+            window_end: SCHEDULE_NOT_YET,
+        }
+    }
+}
+
+impl Sched {
+    /// The library's schedule in local time τ = t − startTime.
+    fn local(&self, start_time: f64) -> StepSchedule {
+        StepSchedule {
+            planned: self.planned,
+            fine_from_s: self.fine_from - start_time,
+            window_end_s: self.window_end - start_time,
+        }
+    }
+}
+
+/// A master time and a grid point closer than this are the same instant [s]
+/// (as the landing controller's grid comparison).
+const GRID_EPS_S: f64 = 1e-9;
+
+/// The aircraft's outputs at one point of its grid.
+#[derive(Clone, Copy, Debug, Default)]
+struct GridOut {
+    /// Local time τ of the grid point [s].
+    t: f64,
+    pos: [f64; 3],
+    vel: [f64; 3],
+    att: [f64; 3],
+    airspeed: f64,
+    alpha: f64,
+    mode: i32,
+    headwind: f64,
+    wind: [f64; 3],
+}
+
+impl GridOut {
+    fn of(t: f64, ac: &Aircraft, wind: &Wind) -> Self {
+        let s = ac.state();
+        let w = wind.velocity_at(t, &s.pos);
+        Self {
+            t,
+            pos: [s.pos.x, s.pos.y, s.pos.z],
+            vel: [s.vel.x, s.vel.y, s.vel.z],
+            att: [s.roll, s.pitch, s.yaw],
+            airspeed: s.airspeed,
+            alpha: s.alpha,
+            mode: match ac.mode() {
+                FlightMode::Approach => 1,
+                FlightMode::Flare => 2,
+                FlightMode::WaveOff => 3,
+                FlightMode::ClimbOut => 4,
+            },
+            headwind: -wind.velocity_at(t, &Vector3::zeros()).x,
+            wind: [w.x, w.y, w.z],
+        }
+    }
+
+    /// The outputs at τ between grid points `a` and `b` (a.t ≤ τ ≤ b.t):
+    /// position by the cubic Hermite interpolant of the end positions and
+    /// velocities, velocity by its derivative (errors O(h⁴), O(h³) in the
+    /// grid step h), attitude (yaw along the shorter arc), airspeed, α and
+    /// the wind linearly; the mode of the grid point before.
+    fn between(a: &Self, b: &Self, tau: f64) -> Self {
+        let hg = b.t - a.t;
+        let s = ((tau - a.t) / hg).clamp(0.0, 1.0);
+        let (s2, s3) = (s * s, s * s * s);
+        let (h00, h10, h01, h11) = (
+            2.0 * s3 - 3.0 * s2 + 1.0,
+            s3 - 2.0 * s2 + s,
+            3.0 * s2 - 2.0 * s3,
+            s3 - s2,
+        );
+        let (d00, d10, d01, d11) = (
+            6.0 * s2 - 6.0 * s,
+            3.0 * s2 - 4.0 * s + 1.0,
+            6.0 * s - 6.0 * s2,
+            3.0 * s2 - 2.0 * s,
+        );
+        let lin = |x: f64, y: f64| x + (y - x) * s;
+        let mut o = *a;
+        o.t = tau;
+        for i in 0..3 {
+            o.pos[i] = h00 * a.pos[i] + h10 * hg * a.vel[i] + h01 * b.pos[i] + h11 * hg * b.vel[i];
+            o.vel[i] = (d00 * a.pos[i] + d01 * b.pos[i]) / hg + d10 * a.vel[i] + d11 * b.vel[i];
+            o.wind[i] = lin(a.wind[i], b.wind[i]);
+        }
+        o.att[0] = lin(a.att[0], b.att[0]);
+        o.att[1] = lin(a.att[1], b.att[1]);
+        let dyaw = (b.att[2] - a.att[2] + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+            - std::f64::consts::PI;
+        o.att[2] = a.att[2] + dyaw * s;
+        o.airspeed = lin(a.airspeed, b.airspeed);
+        o.alpha = lin(a.alpha, b.alpha);
+        o.headwind = lin(a.headwind, b.headwind);
+        o
+    }
+}
+
+/// The running approach: the aircraft on the landing's own grid
+/// ([`Coupling::step_at`]), at its first grid point at or after the master
+/// time (a communication point inside a grid step is interpolated).
 #[derive(Clone, Debug)]
 struct Sim {
     ac: Aircraft,
     wind: Wind,
     nav: NavSensor,
-    /// Local time τ = t − startTime (the landing starts at τ = 0) [s].
+    /// The landing's coupling steps (the approach step = `solver.dt_max`).
+    coupling: Coupling,
+    /// The outputs at the aircraft's grid point (its state's time) and at the
+    /// grid point before it.
+    at_g: GridOut,
+    prev: Option<GridOut>,
+    /// Local master time τ = t − startTime (the landing starts at τ = 0) [s].
     tau: f64,
 }
 
@@ -276,49 +404,69 @@ impl Sim {
         inp.validate().map_err(|e| e.to_string())?;
         let seeds = Seeds::split(p.landing_seed());
         let (ac, wind, nav) = approach::start(&inp, &seeds).map_err(|e| e.to_string())?;
+        let at_g = GridOut::of(0.0, &ac, &wind);
         Ok(Self {
             ac,
             wind,
             nav,
+            coupling: inp.coupling,
+            at_g,
+            prev: None,
             tau: 0.0,
         })
     }
 
-    /// `n` equal internal steps of at most `dt_max` over `h`, inputs held.
+    /// The master's step `τ → τ + h`: the aircraft takes the landing's grid
+    /// steps ([`Coupling::step_at`] in the schedule `sched`) from its grid
+    /// point until it is at or past τ + h, the inputs held; each step is
+    /// [`approach::advance_aircraft`] followed by the navigation push at its
+    /// end, as in `land`. A wave-off takes effect from the aircraft's next
+    /// grid point.
     fn step(
         &mut self,
         h: f64,
-        dt_max: f64,
+        sched: &StepSchedule,
         f: &Vector3<f64>,
         wave_off: bool,
     ) -> Result<(), String> {
         if wave_off {
             self.ac.wave_off();
         }
-        let n = (h / dt_max - 1e-9).ceil().max(1.0);
+        let c = &self.coupling;
+        let dt_min = c
+            .dt_approach_s
+            .min(c.dt_s)
+            .min(c.dt_window_s)
+            .min(c.dt_rail_s);
+        let target = self.tau + h;
+        let n = (target - self.at_g.t) / dt_min;
         if n > 1e7 {
             return Err(format!(
-                "communication step {h} s needs {n} internal steps of solver.dt_max = {dt_max} s (at most 1e7)"
+                "communication step {h} s needs {n:.0} aircraft steps of at least {dt_min} s (at most 1e7)"
             ));
         }
-        let n = n as usize;
-        let hs = h / n as f64;
-        for k in 0..n {
-            let t = self.tau;
-            approach::advance_aircraft(&mut self.ac, &mut self.wind, t, hs, f)
+        let mut g = self.at_g.t;
+        // + 2: the window's shortened last step (≥ 1e-6 s) and rounding
+        let mut left = n.max(0.0) as usize + 2;
+        while g < target - GRID_EPS_S {
+            let hg = self.coupling.step_at(g, sched);
+            approach::advance_aircraft(&mut self.ac, &mut self.wind, g, hg, f)
                 .map_err(|e| e.to_string())?;
-            // the last sub-step ends exactly at τ + h
-            let t1 = if k + 1 == n {
-                t + (h - hs * k as f64)
-            } else {
-                t + hs
-            };
+            g += hg;
             let s = self.ac.state();
             self.nav
-                .push_with_yaw(t1, &s.pos, &s.vel, s.yaw)
+                .push_with_yaw(g, &s.pos, &s.vel, s.yaw)
                 .map_err(|e| e.to_string())?;
-            self.tau = t1;
+            self.prev = Some(self.at_g);
+            self.at_g = GridOut::of(g, &self.ac, &self.wind);
+            left = left.saturating_sub(1);
+            if left == 0 && hg < dt_min {
+                return Err(format!(
+                    "aircraft grid step {hg} s at τ = {g} s: too many steps"
+                ));
+            }
         }
+        self.tau = target;
         Ok(())
     }
 }
@@ -326,40 +474,35 @@ impl Sim {
 /// Outputs at one instant (computed once per change).
 #[derive(Clone, Copy, Debug, Default)]
 struct Out {
-    pos: [f64; 3],
-    vel: [f64; 3],
-    att: [f64; 3],
-    airspeed: f64,
-    alpha: f64,
-    mode: i32,
+    a: GridOut,
     nav: Option<([f64; 3], [f64; 3], f64, f64)>,
-    headwind: f64,
-    wind: [f64; 3],
 }
 
 fn outputs(sim: &mut Sim, t0: f64) -> Out {
     let tau = sim.tau;
-    let meas = sim
-        .nav
-        .measured(tau)
-        .map(|m| (m.pos + m.vel * (tau - m.t_sample), m.vel, m.t_sample, m.yaw));
-    let s = sim.ac.state();
-    let w = sim.wind.velocity_at(tau, &s.pos);
+    // at a grid point its own time, which is the landing's bit for bit (the
+    // same sum of the same steps; the master's clock may differ in the last
+    // bits, and a sample's availability can fall exactly on a grid point)
+    let t_nav = if (tau - sim.at_g.t).abs() <= GRID_EPS_S {
+        sim.at_g.t
+    } else {
+        tau
+    };
+    let meas = sim.nav.measured(t_nav).map(|m| {
+        (
+            m.pos + m.vel * (t_nav - m.t_sample),
+            m.vel,
+            m.t_sample,
+            m.yaw,
+        )
+    });
+    let a = match &sim.prev {
+        Some(p) if tau < sim.at_g.t - GRID_EPS_S => GridOut::between(p, &sim.at_g, tau),
+        _ => sim.at_g,
+    };
     Out {
-        pos: [s.pos.x, s.pos.y, s.pos.z],
-        vel: [s.vel.x, s.vel.y, s.vel.z],
-        att: [s.roll, s.pitch, s.yaw],
-        airspeed: s.airspeed,
-        alpha: s.alpha,
-        mode: match sim.ac.mode() {
-            FlightMode::Approach => 1,
-            FlightMode::Flare => 2,
-            FlightMode::WaveOff => 3,
-            FlightMode::ClimbOut => 4,
-        },
+        a,
         nav: meas.map(|(p, v, ts, yaw)| ([p.x, p.y, p.z], [v.x, v.y, v.z], ts + t0, yaw)),
-        headwind: -sim.wind.velocity_at(tau, &Vector3::zeros()).x,
-        wind: [w.x, w.y, w.z],
     }
 }
 
@@ -369,6 +512,7 @@ pub struct UavApproach {
     p: Params,
     f: [f64; 3],
     wave_off: bool,
+    sched: Sched,
     start_time: f64,
     sim: Option<Sim>,
     log: Vec<StepLog>,
@@ -400,15 +544,20 @@ impl UavApproach {
     fn replay(p: Params, start_time: f64, log: &[StepLog]) -> Result<Sim, String> {
         let mut sim = Sim::start(&p)?;
         for l in log {
-            sim.step(l.h, p.dt_max_s, &Vector3::from(l.f), l.wave_off)?;
+            sim.step(
+                l.h,
+                &l.sched.local(start_time),
+                &Vector3::from(l.f),
+                l.wave_off,
+            )?;
         }
-        let _ = start_time;
         Ok(sim)
     }
 }
 
-/// 2: with the dispersion and navigation parameters; 3: with `seed_u64`.
-const STATE_VERSION: u32 = 3;
+/// 2: with the dispersion and navigation parameters; 3: with `seed_u64`;
+/// 4: with the schedule inputs (the aircraft on the landing's grid).
+const STATE_VERSION: u32 = 4;
 
 impl CoSimModel for UavApproach {
     const MODEL_NAME: &'static str = "UavApproach";
@@ -431,6 +580,7 @@ impl CoSimModel for UavApproach {
             p: Params::default(),
             f: [0.0; 3],
             wave_off: false,
+            sched: Sched::default(),
             start_time: 0.0,
             sim: None,
             log: Vec::new(),
@@ -453,9 +603,12 @@ impl CoSimModel for UavApproach {
             vr::F_X => self.f[0],
             vr::F_Y => self.f[1],
             vr::F_Z => self.f[2],
+            vr::FINE_FROM => self.sched.fine_from,
+            vr::WINDOW_END => self.sched.window_end,
             _ => {
-                let o = self.out();
-                let nav = o.nav.unwrap_or_default();
+                let out = self.out();
+                let nav = out.nav.unwrap_or_default();
+                let o = out.a;
                 match vr {
                     vr::X => o.pos[0],
                     vr::Y => o.pos[1],
@@ -500,6 +653,8 @@ impl CoSimModel for UavApproach {
             vr::F_X => self.f[0] = value,
             vr::F_Y => self.f[1] = value,
             vr::F_Z => self.f[2] = value,
+            vr::FINE_FROM => self.sched.fine_from = value,
+            vr::WINDOW_END => self.sched.window_end = value,
             v => match sigma_slot(p, v) {
                 Some(x) => *x = value,
                 None => return Err(format!("Real variable {vr} cannot be set")),
@@ -511,7 +666,7 @@ impl CoSimModel for UavApproach {
     fn get_integer(&self, vr: u32) -> Result<i32, String> {
         match vr {
             vr::SEED => Ok(self.p.seed),
-            vr::MODE => Ok(self.out().mode),
+            vr::MODE => Ok(self.out().a.mode),
             _ => Err(format!("no Integer variable with value reference {vr}")),
         }
     }
@@ -545,6 +700,7 @@ impl CoSimModel for UavApproach {
         match vr {
             vr::TURBULENCE => Ok(self.p.turbulence),
             vr::WAVE_OFF => Ok(self.wave_off),
+            vr::PLANNED => Ok(self.sched.planned),
             vr::NAV_VALID => Ok(self.out().nav.is_some()),
             _ => Err(format!("no Boolean variable with value reference {vr}")),
         }
@@ -555,6 +711,7 @@ impl CoSimModel for UavApproach {
         match vr {
             vr::TURBULENCE => self.p.turbulence = value,
             vr::WAVE_OFF => self.wave_off = value,
+            vr::PLANNED => self.sched.planned = value,
             _ => return Err(format!("Boolean variable {vr} cannot be set")),
         }
         Ok(())
@@ -574,7 +731,7 @@ impl CoSimModel for UavApproach {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
-        let dt_max = self.p.dt_max_s;
+        let sched = self.sched.local(self.start_time);
         let sim = self.sim.as_mut().ok_or("doStep before initialisation")?;
         if self.log.len() >= MAX_STEPS {
             return Err(format!(
@@ -582,13 +739,14 @@ impl CoSimModel for UavApproach {
             ));
         }
         let mut next = sim.clone();
-        next.step(h, dt_max, &Vector3::from(self.f), self.wave_off)?;
+        next.step(h, &sched, &Vector3::from(self.f), self.wave_off)?;
         *sim = next;
         self.log.push(StepLog {
             t,
             h,
             f: self.f,
             wave_off: self.wave_off,
+            sched: self.sched,
         });
         self.invalidate();
         Ok(())
@@ -619,6 +777,7 @@ impl CoSimModel for UavApproach {
             .f64(self.f[1])
             .f64(self.f[2])
             .bool(self.wave_off);
+        write_sched(&mut w, &self.sched);
         w.f64(self.start_time).bool(self.sim.is_some());
         w.u64(self.log.len() as u64);
         for l in &self.log {
@@ -628,6 +787,7 @@ impl CoSimModel for UavApproach {
                 .f64(l.f[1])
                 .f64(l.f[2])
                 .bool(l.wave_off);
+            write_sched(&mut w, &l.sched);
         }
         w.finish()
     }
@@ -667,11 +827,12 @@ impl CoSimModel for UavApproach {
         }
         let f = [r.f64()?, r.f64()?, r.f64()?];
         let wave_off = r.bool()?;
+        let sched = read_sched(&mut r)?;
         let start_time = r.f64()?;
         let running = r.bool()?;
         let n = r.u64()?;
-        // 41 bytes per record: the count must fit in what is left
-        if n > MAX_STEPS as u64 || n.saturating_mul(41) > bytes.len() as u64 {
+        // 58 bytes per record: the count must fit in what is left
+        if n > MAX_STEPS as u64 || n.saturating_mul(58) > bytes.len() as u64 {
             return Err(format!("UavApproach state: {n} step records (at most {MAX_STEPS}, and as many as the bytes hold)"));
         }
         let mut log = Vec::with_capacity(n as usize);
@@ -681,6 +842,7 @@ impl CoSimModel for UavApproach {
                 h: r.f64()?,
                 f: [r.f64()?, r.f64()?, r.f64()?],
                 wave_off: r.bool()?,
+                sched: read_sched(&mut r)?,
             };
             if !(l.t.is_finite() && l.h.is_finite() && l.h > 0.0)
                 || l.f.iter().any(|v| !(v.is_finite() && v.abs() <= F_MAX))
@@ -706,12 +868,34 @@ impl CoSimModel for UavApproach {
             p,
             f,
             wave_off,
+            sched,
             start_time,
             sim,
             log,
             out: Default::default(),
         })
     }
+}
+
+fn write_sched(w: &mut ByteWriter, s: &Sched) {
+    w.bool(s.planned).f64(s.fine_from).f64(s.window_end);
+}
+
+/// The schedule inputs of a state: times finite and within the declared range.
+fn read_sched(r: &mut ByteReader) -> Result<Sched, String> {
+    let s = Sched {
+        planned: r.bool()?,
+        fine_from: r.f64()?,
+        window_end: r.f64()?,
+    };
+    for x in [s.fine_from, s.window_end] {
+        if !(x.is_finite() && (-1e9..=SCHEDULE_NOT_YET).contains(&x)) {
+            return Err(format!(
+                "UavApproach state: landing schedule time {x} outside [-1e9, 1e300]"
+            ));
+        }
+    }
+    Ok(s)
 }
 
 pub const DOC_HTML: &str = "<p>The AP3-like aircraft's final approach to the ElektRail carriage (elektrail-aircraft), \
