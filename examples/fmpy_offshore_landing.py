@@ -16,10 +16,16 @@ synchronisation controller and capture judgement), whose `wave_off` drives
 UavApproach. Jacobi coupling with zero-order hold at the communication step
 (--step, default 20 ms), from t = 0 until ElektRail's `landing.result` is set.
 
+UavApproach steps its aircraft on the landing's own grid: ElektRail's step
+schedule (`landing.planned`, `landing.fine_from`, `landing.window_end`) is
+connected to UavApproach's inputs of the same names.
+
 Compared with the landing's record: `result`, `first_failed` and `wave_off`
-must be equal, every margin within 0.3 and the stop within 0.05 m (the
-landing mode's coupling tolerance, docs/fmi-layer.md "ElektRail landing
-mode"). Exit 1 otherwise.
+must be equal and every margin within its derived coupling tolerance
+(docs/fmi-layer.md "Coupling tolerance"; the same derivation as
+fmu-export/tests/coupling_tolerance/mod.rs): the extrapolation of the held
+inputs over the communication step, with the largest changes of the FMUs'
+outputs over one step measured in this run. Exit 1 otherwise.
 """
 import argparse
 import csv
@@ -45,9 +51,90 @@ FIRST_FAILED = [None, "dx_m", "dy_m", "dvx_m_s", "sink_rate_m_s", "dz_m", "dyaw_
                 "droll_rad", "stop_x_m", "uav_accel_m_s2", "carriage_accel_m_s2", "cord_strain",
                 "never_synchronised", "stroke_unreachable"]
 RESULT = {1: "success", 2: "failed"}
-MARGIN_TOL = 0.3     # on every margin (docs/fmi-layer.md)
-STOP_TOL_M = 0.05    # on the stop position [m]
 NOT_JUDGED = -1e300  # a margin the record holds as -inf (JSON null)
+# UavApproach outputs the tolerance needs, and the capture criteria in the
+# order of the record's tolerances
+SERIES = ["uav.vx", "uav.vy", "uav.vz", "uav.roll", "uav.pitch", "uav.yaw",
+          "nav.x", "nav.y", "nav.z", "nav.vx", "nav.vy", "nav.vz", "nav.yaw"]
+DOFS = ["surge", "sway", "heave", "roll", "pitch", "yaw"]
+# the vertical actuator's complementary filter (elektrail_offshore::interface::
+# VerticalFilter::TAU_Z_S, TAU_V_S; assumed there) [s]
+TAU_Z, TAU_V = 0.2, 0.3
+
+
+def wrap_pi(a):
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+class Changes:
+    """Largest changes over one communication step from the first fine step
+    to the window's end: UavApproach's velocity and attitude, the navigation
+    innovation, the platform's accelerations (coupling_tolerance::Changes)."""
+
+    def __init__(self, h):
+        self.h, self.c, self.dacc, self.t_fine, self.prev = h, [0.0] * 13, [0.0] * 6, 0.0, None
+
+    def note(self, t, fine_from, window_end, valid, row, acc):
+        h = self.h
+        if not (fine_from - h <= t <= window_end + h and valid):
+            return
+        if self.prev:
+            p, a = self.prev
+            for i in range(13):
+                if 6 <= i < 9:
+                    d = row[i] - p[i] - p[i + 3] * h
+                elif i in (5, 12):
+                    d = wrap_pi(row[i] - p[i])
+                else:
+                    d = row[i] - p[i]
+                self.c[i] = max(self.c[i], abs(d))
+            for i in range(6):
+                self.dacc[i] = max(self.dacc[i], abs(acc[i] - a[i]))
+        self.prev = (row, acc)
+        self.t_fine = window_end - fine_from
+
+
+def derived_tolerance(ch, rec):
+    """{margin key: tolerance} (coupling_tolerance::derived_tolerance)."""
+    h, c, inp = ch.h, ch.c, rec["inputs"]
+    tol, ia, cp = inp["tolerances"], inp["interface"], inp["coupling"]
+    dv, datt, jp, jv, jy = c[0:3], c[3:6], c[6:9], c[9:12], c[12]
+    grid = [cp["dt_approach_s"], cp["dt_s"], cp["dt_window_s"], cp["dt_rail_s"]]
+    late = 0.0 if all(abs(round(g / h) * h - g) < 1e-9 for g in grid) else 1.0
+    gain = lambda w: 1.0 - math.exp(-w * h)
+    e_pos = lambda i: 0.5 * dv[i] * h
+    t_s = 1.0 / inp["nav"]["rate_hz"]
+    acc = lambda w: 1.0 / (1.0 - math.exp(-w * t_s))  # late samples adding up
+    wl, wv, wy = (ia[k]["bandwidth_rad_s"] for k in ("lateral", "vertical", "yaw"))
+    lat = late * (gain(wl) * jp[1] + h * jv[1]) * acc(wl)
+    dz_f = (h / TAU_Z) * jp[2] * acc(1.0 / TAU_Z)
+    dv_f = (h / TAU_V) * jv[2] * acc(1.0 / TAU_V)
+    vert_pos = late * (dz_f + dv_f / wv)
+    vert_rate = late * 2.0 * (wv * dz_f + dv_f)
+    yaw = late * gain(wy) * jy * acc(wy)
+    rail = inp["sea"]["rail"]
+    lever = abs(rail["x_m"]) + rec["rail_length_m"] + abs(rail["z_m"])
+    jerk = (ch.dacc[0] + ch.dacc[2] + lever * (ch.dacc[3] + ch.dacc[4])) / h
+    tau_e = max(h - 0.5 * cp["dt_window_s"], 0.0)
+    car_pos = 0.5 * jerk * tau_e * ch.t_fine ** 2
+    car_vel = jerk * tau_e * ch.t_fine
+    dv_x = dv[0] + car_vel
+    t = {
+        "dx_m": (e_pos(0) + car_pos) / tol["dx_m"],
+        "dy_m": (e_pos(1) + lat) / tol["dy_m"],
+        "dvx_m_s": dv_x / tol["dvx_m_s"],
+        "sink_rate_m_s": (dv[2] + vert_rate) / tol["sink_rate_m_s"],
+        "dz_m": (e_pos(2) + vert_pos) / tol["dz_m"],
+        "dyaw_rad": (datt[2] + yaw) / tol["dyaw_rad"],
+        "dpitch_rad": datt[1] / tol["dpitch_rad"],
+        "droll_rad": datt[0] / tol["droll_rad"],
+    }
+    for key in ("stop_x_m", "uav_accel_m_s2", "carriage_accel_m_s2", "cord_strain"):
+        m = rec["margins"][key]
+        m = 0.0 if m is None else m
+        t[key] = max(1.0 - m, 0.0) * 2.0 * dv_x / rec["v_sync_m_s"] + car_pos / rec["rail_length_m"]
+    floor = 2.4e-7 / tol["dz_m"]  # the landing's own 0.2 s deck nodes
+    return {k: v + floor for k, v in t.items()}
 
 
 def read_ssd(ssp, into):
@@ -141,11 +228,15 @@ def main():
         s = {n: Slave(n, fmu, p, tmp) for n, (fmu, p) in comps.items()}
         e = s["ElektRail"]
         h, t, k, out = a.step, 0.0, 0, []
+        u, pm = s["UavApproach"], s["PlatformMotion"]
+        ch = Changes(h)
         while e.get("landing.result") == 0 and t < 30.0:
             # Jacobi: outputs at t to the connected inputs, then every FMU steps t -> t + h
             vals = [(c1, i, s[c0].get(o)) for (c0, o, c1, i) in conns]
             for c1, i, x in vals:
                 s[c1].set(i, x)
+            ch.note(t, e.get("landing.fine_from"), e.get("landing.window_end"), u.get("nav.valid"),
+                    [u.get(n) for n in SERIES], [pm.get(f"platform.{d}_acc") for d in DOFS])
             t1 = (k + 1) * h
             for sl in s.values():
                 sl.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=t1 - t)
@@ -158,21 +249,24 @@ def main():
         first_failed = FIRST_FAILED[e.get("landing.first_failed")]
         wave_off = bool(e.get("wave_off"))
         stop = e.get("landing.stop_x")
-        worst_key, worst = None, 0.0
-        for key, want in rec["margins"].items():
+        tols = derived_tolerance(ch, rec)
+        worst_key, worst, ratio = None, 0.0, 0.0
+        for key, tk in tols.items():
+            want = rec["margins"][key]
             got = e.get(f"landing.margin.{key}")
             want = NOT_JUDGED if want is None or want == -math.inf else max(want, NOT_JUDGED)
             d = 0.0 if got == want else abs(got - want)
-            if d >= worst:
-                worst_key, worst = key, d
+            worst = max(worst, d)
+            if d / tk >= ratio:
+                worst_key, ratio = key, d / tk
         dstop = abs(stop - rec["stop_x_m"])
         print(f"seed {seed}: {k} communication steps of {h} s, t = 0 ... {t:.2f} s")
         print(f"elektrail land: result {rec['result']}, first_failed {rec['first_failed']}, "
               f"wave_off {rec['wave_off']}, capture at {rec['capture_time_s']} s, stop at {rec['stop_x_m']:.4f} m")
         print(f"FMUs (fmpy):    result {result}, first_failed {first_failed}, wave_off {wave_off}, "
               f"capture at {e.get('landing.capture_time'):.3f} s, stop at {stop:.4f} m")
-        print(f"max |Δ margin| {worst:.3e} ({worst_key}; tolerance {MARGIN_TOL}), "
-              f"|Δ stop| {dstop:.3e} m (tolerance {STOP_TOL_M} m)")
+        print(f"max |Δ margin| {worst:.3e}, |Δ stop| {dstop:.3e} m; worst |Δ margin| / derived tolerance "
+              f"{ratio:.3f} ({worst_key}, tolerance {tols[worst_key]:.2e})")
         for sl in s.values():
             sl.fmu.terminate()
             sl.fmu.freeInstance()
@@ -188,10 +282,8 @@ def main():
         bad.append(f"first_failed {first_failed} vs {rec['first_failed']}")
     if wave_off != rec["wave_off"]:
         bad.append(f"wave_off {wave_off} vs {rec['wave_off']}")
-    if worst > MARGIN_TOL:
-        bad.append(f"margin {worst_key} differs by {worst:.3e} > {MARGIN_TOL}")
-    if dstop > STOP_TOL_M:
-        bad.append(f"stop differs by {dstop:.3e} m > {STOP_TOL_M} m")
+    if ratio > 1.0:
+        bad.append(f"margin {worst_key} differs by {ratio:.3f} of its derived tolerance {tols[worst_key]:.2e}")
     if bad:
         sys.exit("the FMUs' landing differs from elektrail land's: " + "; ".join(bad))
 

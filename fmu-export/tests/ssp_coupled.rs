@@ -1,13 +1,15 @@
 //! The FMUs of `OffshoreLanding.ssp` driven through the `fmi` crate (rust-fmi)
 //! as the SSD says (parameter bindings, connections; Jacobi coupling with
 //! zero-order hold) at 1 ms and 20 ms communication steps, against
-//! `elektrail_offshore::land` for the SSD's sea and seed (issue 10, items 2
-//! and 5): the same `result`, `first_failed` and wave-off, margins and stop
-//! within the landing mode's documented coupling tolerance
-//! (docs/fmi-layer.md, "ElektRail landing mode": the decisions are taken on
-//! the landing's own grid; what remains is the aircraft's flare starting at
-//! UavApproach's internal step ends, ≤ 0.3 on a margin, ≤ 0.05 m on the stop).
+//! `elektrail_offshore::land` for the SSD's sea and seed, and for a
+//! failing landing (barge Hs 4, seed 4: the SSD's bindings changed the way a
+//! user changes them): the same `result`, `first_failed` and wave-off,
+//! margins within the derived coupling tolerance (`coupling_tolerance`,
+//! docs/fmi-layer.md "Coupling tolerance"; issue 10, items 2 and 5).
 mod common;
+mod coupling_tolerance;
+
+use coupling_tolerance::{derived_tolerance, sum, worst_ratio, Changes, SERIES};
 
 use elektrail_fmu::models::elektrail_landing::{first_failed_code, MARGIN_KEYS, MARGIN_NOT_JUDGED};
 use elektrail_fmu::models::{self, ModelEntry};
@@ -74,11 +76,6 @@ fn imports() -> Vec<(&'static str, ModelEntry, &'static Fmi2Import)> {
         .collect()
 }
 
-/// Margin and stop tolerances of the landing mode (docs/fmi-layer.md,
-/// "ElektRail landing mode"; the same as tests/landing_mode.rs).
-const MARGIN_TOL: f64 = 0.3;
-const STOP_TOL_M: f64 = 0.05;
-
 /// The end of a coupled run.
 #[derive(Debug)]
 struct Outcome {
@@ -88,6 +85,7 @@ struct Outcome {
     stop_x: f64,
     margins: [f64; 12],
     t_end: f64,
+    changes: Changes,
 }
 
 fn set(c: &mut Comp, n: &str, x: f64) {
@@ -99,9 +97,10 @@ fn set(c: &mut Comp, n: &str, x: f64) {
     };
 }
 
-/// The SSD's system at communication step `h` until ElektRail's
-/// `landing.result` is set (or 30 s).
-fn run(h: f64) -> Outcome {
+/// The SSD's system, its bindings changed by `changes` ((component,
+/// parameter, value); a user's edit of the SSD), at communication step `h`
+/// until ElektRail's `landing.result` is set (or 30 s).
+fn run(h: f64, edits: &[(&str, &str, Bound)]) -> Outcome {
     let mut comps: Vec<Comp> = imports()
         .into_iter()
         .map(|(name, entry, import)| {
@@ -109,6 +108,16 @@ fn run(h: f64) -> Outcome {
             for (c, ps) in bindings() {
                 if c != name {
                     continue;
+                }
+                let mut ps = ps;
+                for (ec, en, eb) in edits {
+                    if *ec == c {
+                        let slot = ps
+                            .iter_mut()
+                            .find(|p| p.0 == *en)
+                            .expect("a bound parameter");
+                        slot.1 = eb.clone();
+                    }
                 }
                 for (n, b) in ps {
                     let (vr, _) = vr_of(&entry, n);
@@ -126,6 +135,8 @@ fn run(h: f64) -> Outcome {
         .collect();
     let idx = |n: &str, comps: &[Comp]| comps.iter().position(|c| c.name == n).unwrap();
     let er = idx("ElektRail", &comps);
+    let (ua, pm) = (idx("UavApproach", &comps), idx("PlatformMotion", &comps));
+    let mut changes = Changes::new(h);
     let conns: Vec<_> = connections()
         .into_iter()
         .map(|(a, o, b, i)| (idx(a, &comps), o, idx(b, &comps), i))
@@ -142,6 +153,15 @@ fn run(h: f64) -> Outcome {
         for (b, i, x) in vals {
             set(&mut comps[b], i, x);
         }
+        let row = SERIES.map(|n| get(&mut comps[ua], n));
+        let acc = ["surge", "sway", "heave", "roll", "pitch", "yaw"]
+            .map(|d| get(&mut comps[pm], &format!("platform.{d}_acc")));
+        let valid = get(&mut comps[ua], "nav.valid") == 1.0;
+        let (ff, we) = (
+            get(&mut comps[er], "landing.fine_from"),
+            get(&mut comps[er], "landing.window_end"),
+        );
+        changes.note(t, ff, we, valid, row, acc);
         let next = (k + 1) as f64 * h;
         for c in comps.iter_mut() {
             c.inst.do_step(t, next - t, true).unwrap();
@@ -163,25 +183,32 @@ fn run(h: f64) -> Outcome {
         stop_x: get(e, "landing.stop_x"),
         margins,
         t_end,
+        changes,
     }
 }
 
 /// The landing the SSD describes, in-process: `elektrail land --hs 2.5
-/// --tp 8 --seed 11` (semisub, rail point (20, 0, 15) m, the CLI's sea).
-fn the_landing() -> elektrail_offshore::LandingRecord {
-    use wave_motion::{PlatformMotionConfig, PlatformPreset, RailConfig};
-    let mut sea = PlatformMotionConfig::preset(2.5, 8.0, PlatformPreset::SemiSub, 0).unwrap();
+/// --tp 8 --seed 11` (semisub, rail point (20, 0, 15) m, the CLI's sea), or
+/// with the given sea, rail height and seed.
+fn the_landing(
+    hs: f64,
+    preset: wave_motion::PlatformPreset,
+    rail: (f64, f64),
+    seed: u64,
+) -> elektrail_offshore::LandingRecord {
+    use wave_motion::{PlatformMotionConfig, RailConfig};
+    let mut sea = PlatformMotionConfig::preset(hs, 8.0, preset, 0).unwrap();
     sea.rail = RailConfig {
-        x_m: 20.0,
+        x_m: rail.0,
         y_m: 0.0,
-        z_m: 15.0,
+        z_m: rail.1,
         axis_heading_rad: 0.0,
     };
     let inp = elektrail_offshore::LandingInputs {
         sea: Some(sea),
         ..Default::default()
     };
-    elektrail_offshore::land(&inp, SEED as u64).unwrap()
+    elektrail_offshore::land(&inp, seed).unwrap()
 }
 
 fn max_diff(a: &[f64; 12], b: &[f64; 12]) -> f64 {
@@ -193,37 +220,79 @@ fn max_diff(a: &[f64; 12], b: &[f64; 12]) -> f64 {
 
 #[test]
 fn the_ssd_system_is_the_landing_at_1_and_20_ms() {
-    let rec = the_landing();
-    let mut want = [0.0; 12];
-    for (v, c) in want.iter_mut().zip(MARGIN_KEYS) {
-        *v = rec.margins[c.key()].max(MARGIN_NOT_JUDGED);
-    }
-    let result = match rec.result {
-        elektrail_offshore::Outcome::Success => 1,
-        elektrail_offshore::Outcome::Failed => 2,
-    };
-    let runs: Vec<Outcome> = [0.001, 0.02].into_iter().map(run).collect();
-    for (o, h) in runs.iter().zip([0.001, 0.02]) {
-        let (dm, ds) = (max_diff(&o.margins, &want), (o.stop_x - rec.stop_x_m).abs());
+    use wave_motion::PlatformPreset;
+    // the SSD as written, and a failing landing: barge Hs 4 with the rail
+    // point (0, 0, 5) m, seed 4 (elektrail land --platform barge --hs 4
+    // --tp 8 --rail-x 0 --rail-z 5 --seed 4 fails on the sink rate)
+    let failing: Vec<(&str, &str, Bound)> = vec![
+        ("PlatformMotion", "sea.Hs", Bound::Real(4.0)),
+        ("PlatformMotion", "platform.preset", Bound::Integer(1)),
+        ("PlatformMotion", "sea.landing_seed", Bound::Integer(4)),
+        ("PlatformMotion", "rail.x", Bound::Real(0.0)),
+        ("PlatformMotion", "rail.z", Bound::Real(5.0)),
+        ("ElektRail", "rail.x", Bound::Real(0.0)),
+        ("ElektRail", "rail.z", Bound::Real(5.0)),
+        ("ElektRail", "wind.origin_height", Bound::Real(6.0)),
+        ("UavApproach", "wind.origin_height", Bound::Real(6.0)),
+        ("UavApproach", "seed", Bound::Integer(4)),
+    ];
+    let cases = [
+        (
+            "the SSD (semisub Hs 2.5, seed 11)",
+            vec![],
+            the_landing(2.5, PlatformPreset::SemiSub, (20.0, 15.0), SEED as u64),
+        ),
+        (
+            "barge Hs 4, seed 4",
+            failing,
+            the_landing(4.0, PlatformPreset::Barge, (0.0, 5.0), 4),
+        ),
+    ];
+    let mut failed = 0;
+    for (name, edits, rec) in &cases {
+        let mut want = [0.0; 12];
+        for (v, c) in want.iter_mut().zip(MARGIN_KEYS) {
+            *v = rec.margins[c.key()].max(MARGIN_NOT_JUDGED);
+        }
+        let result = match rec.result {
+            elektrail_offshore::Outcome::Success => 1,
+            elektrail_offshore::Outcome::Failed => 2,
+        };
+        failed += (result == 2) as usize;
+        let runs: Vec<Outcome> = [0.001, 0.02].into_iter().map(|h| run(h, edits)).collect();
+        let tols: Vec<[f64; 12]> = runs
+            .iter()
+            .map(|o| derived_tolerance(&o.changes, rec))
+            .collect();
+        for (o, tol) in runs.iter().zip(&tols) {
+            let h = o.changes.h;
+            let (dm, ds) = (max_diff(&o.margins, &want), (o.stop_x - rec.stop_x_m).abs());
+            let (ratio, key) = worst_ratio(&o.margins, &want, tol);
+            println!(
+                "{name}, H = {h} s: FMUs result {} first_failed {} wave_off {} stop {:.6} m at t = {:.3} s; land {:?} {:?} stop {:.6} m; max |Δ margin| {dm:.2e}, |Δ stop| {ds:.2e} m; worst |Δ|/derived tolerance {ratio:.3} ({key})",
+                o.result, o.first_failed, o.wave_off, o.stop_x, o.t_end, rec.result, rec.first_failed, rec.stop_x_m
+            );
+            assert_eq!(o.result, result, "{name} H {h}: result");
+            assert_eq!(
+                o.first_failed,
+                first_failed_code(rec.first_failed.as_deref()),
+                "{name} H {h}: first_failed"
+            );
+            assert_eq!(o.wave_off, rec.wave_off, "{name} H {h}: wave_off");
+            assert!(
+                ratio <= 1.0,
+                "{name} H {h}: {key} at {ratio} of its tolerance"
+            );
+        }
+        let (a, b) = (&runs[0], &runs[1]);
+        let (ratio, key) = worst_ratio(&a.margins, &b.margins, &sum(&tols[0], &tols[1]));
         println!(
-            "h = {h} s: FMUs result {} first_failed {} wave_off {} stop {:.6} m at t = {:.3} s; land {:?} {:?} stop {:.6} m; max |Δ margin| {dm:.3e}, |Δ stop| {ds:.3e} m",
-            o.result, o.first_failed, o.wave_off, o.stop_x, o.t_end, rec.result, rec.first_failed, rec.stop_x_m
+            "{name}, 1 ms vs 20 ms: max |Δ margin| {:.2e}, |Δ stop| {:.2e} m; worst |Δ|/tolerance {ratio:.3} ({key})",
+            max_diff(&a.margins, &b.margins),
+            (a.stop_x - b.stop_x).abs()
         );
-        assert_eq!(o.result, result, "h {h}: result");
-        assert_eq!(
-            o.first_failed,
-            first_failed_code(rec.first_failed.as_deref()),
-            "h {h}: first_failed"
-        );
-        assert_eq!(o.wave_off, rec.wave_off, "h {h}: wave_off");
-        assert!(dm <= MARGIN_TOL, "h {h}: margins differ by {dm}");
-        assert!(ds <= STOP_TOL_M, "h {h}: stop differs by {ds} m");
+        assert_eq!((a.result, a.first_failed), (b.result, b.first_failed));
+        assert!(ratio <= 1.0, "{name}: 1 ms vs 20 ms {key} at {ratio}");
     }
-    let (a, b) = (&runs[0], &runs[1]);
-    let (dm, ds) = (
-        max_diff(&a.margins, &b.margins),
-        (a.stop_x - b.stop_x).abs(),
-    );
-    println!("1 ms vs 20 ms: max |Δ margin| {dm:.3e}, |Δ stop| {ds:.3e} m");
-    assert!(dm <= MARGIN_TOL && ds <= STOP_TOL_M);
+    assert_eq!(failed, 1, "one failing landing");
 }

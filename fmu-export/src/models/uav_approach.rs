@@ -5,10 +5,13 @@
 //! [`elektrail_offshore::approach::start`] and stepped by
 //! [`elektrail_offshore::approach::advance_aircraft`], the functions
 //! `elektrail land` (`elektrail_offshore::land`) calls, from the landing's
-//! [`LandingInputs`] with the same seed split ([`Seeds::split`]). Stepped on
-//! the landing's approach grid (`solver.dt_max` = the communication step =
-//! 0.04 s), its outputs equal the landing's aircraft bit for bit until the
-//! release is planned (tests/uav_approach.rs).
+//! [`LandingInputs`] with the same seed split ([`Seeds::split`]). The
+//! aircraft steps on the landing's own grid ([`Coupling::step_at`], the rule
+//! `land` steps on, with the step schedule a landing-mode ElektRail outputs
+//! as the `landing.*` inputs), whatever the communication step; its outputs
+//! equal the landing's aircraft bit for bit at every grid point until the
+//! window opens, and are interpolated between grid points
+//! (tests/uav_approach.rs, docs/fmi-layer.md).
 //!
 //! Frame A (elektrail-aircraft): inertial, origin at the mean interface
 //! point of the capture zone, x along the rail in the landing direction, y to
@@ -569,8 +572,9 @@ impl CoSimModel for UavApproach {
 
     /// The reference experiment: the calm default approach from 200 m, 10 s
     /// (past the capture point: the aircraft flies on without a carriage) at
-    /// the landing's 0.04 s approach step; the internal step is fixed, so no
-    /// tolerance applies.
+    /// the landing's 0.04 s approach step (no schedule connected: the
+    /// approach grid throughout); the aircraft's steps are the landing's
+    /// grid, so no tolerance applies.
     fn default_experiment() -> Option<crate::xml::DefaultExperiment> {
         Some(reference().default_experiment())
     }
@@ -904,8 +908,10 @@ started and stepped by the functions <code>elektrail land</code> uses (elektrail
 <code>seed_u64</code>, which takes precedence when non-empty). Frame A: origin at the mean interface point, x along the rail in the \
 landing direction, y to port, z up. Inputs: the tether force and the wave-off command, held over a step. Outputs: the true \
 state, the measured track (latest navigation sample, latency and noise included, extrapolated over its age) and the wind; \
-<code>wind.headwind</code> connects to ElektRail's <code>wind.headwind</code>. Communication steps are split into equal \
-internal steps of at most <code>solver.dt_max</code>. Outputs have no direct feedthrough. \
+<code>wind.headwind</code> connects to ElektRail's <code>wind.headwind</code>. The aircraft steps on the landing's own grid \
+(<code>solver.dt_max</code> = the landing's 0.04 s approach step; 0.02 s once <code>landing.planned</code>, 0.005 s from \
+<code>landing.fine_from</code> to <code>landing.window_end</code>, 0.05 s after it: connect these from ElektRail's outputs of \
+the same names), whatever the communication step; between grid points the outputs are interpolated. Outputs have no direct feedthrough. \
 <code>approach.dispersion.*</code> (initial-dispersion sigmas) and <code>nav.*</code> parameters (sensor noise, latency, rate) \
 are the landing's <code>LandingInputs</code> fields with their defaults (all assumed); <code>nav.yaw</code> is the measured heading.</p>";
 

@@ -19,12 +19,13 @@
 //! (H does not divide 40, 20, 5 and 50 ms): a navigation sample the landing
 //! uses at a grid point inside a communication step reaches the actuators up
 //! to H late, so their command differs by its innovation J for ≤ H: the
-//! lateral servo (bandwidth ω_b, rate feed-forward) moves by ≤
-//! (1 − e^{−ω_b H}) J_y + H J_vy more, the yaw servo by ≤ (1 − e^{−ω_b H})
-//! J_yaw, the vertical one through the complementary filter (τ_z, τ_v), whose
-//! outputs change by ≤ (H/τ_z) J_z and (H/τ_v) J_vz: position ≤
-//! (1 − e^{−ω_b H}) (H/τ_z) J_z + H (H/τ_v) J_vz, rate ≤ ω_b (H/τ_z) J_z +
-//! (H/τ_v) J_vz;
+//! lateral servo (bandwidth ω_b, rate feed-forward) ends off by ≤
+//! (1 − e^{−ω_b H}) J_y + H J_vy, the yaw servo by ≤ (1 − e^{−ω_b H}) J_yaw,
+//! the vertical one's complementary filter (τ_z, τ_v) by ≤ (H/τ_z) J_z in
+//! height and (H/τ_v) J_vz in speed; each error decays with its time
+//! constant, and one sample comes per 1/rate, so at worst (all of one sign)
+//! they add up to 1/(1 − e^{−ω/rate}) times one; the vertical servo follows
+//! the filter: position ≤ Δz_f + Δv_f/ω_b, rate ≤ 2 (ω_b Δz_f + Δv_f);
 //!
 //! (iii) the carriage's mid-step platform inputs in the window's steps are
 //! extrapolated over τ_e = H − dt_window/2 when that is > 0 (otherwise
@@ -155,15 +156,23 @@ pub fn derived_tolerance(c: &Changes, rec: &LandingRecord) -> [f64; 12] {
     // (ii) only when a grid point lies strictly inside a communication step
     let late = if divides { 0.0 } else { 1.0 };
     let gain = |w: f64| 1.0 - (-w * h).exp();
+    // one late sample's error decays as e^{-w t}; one sample per 1/rate,
+    // all of the same sign at worst: the errors add up to 1/(1 - e^{-w/rate})
+    let t_s = 1.0 / rec.inputs.nav.rate_hz;
+    let acc = |w: f64| 1.0 / (1.0 - (-w * t_s).exp());
     let (tau_z, tau_v) = (VerticalFilter::TAU_Z_S, VerticalFilter::TAU_V_S);
     let e_pos = |i: usize| 0.5 * c.dv[i] * h;
-    let lat = late * (gain(ia.lateral.bandwidth_rad_s) * c.j_pos[1] + h * c.j_vel[1]);
-    let vert_pos = late
-        * (gain(ia.vertical.bandwidth_rad_s) * (h / tau_z) * c.j_pos[2]
-            + h * (h / tau_v) * c.j_vel[2]);
-    let vert_rate =
-        late * (ia.vertical.bandwidth_rad_s * (h / tau_z) * c.j_pos[2] + (h / tau_v) * c.j_vel[2]);
-    let yaw = late * gain(ia.yaw.bandwidth_rad_s) * c.j_yaw;
+    let w_lat = ia.lateral.bandwidth_rad_s;
+    let lat = late * (gain(w_lat) * c.j_pos[1] + h * c.j_vel[1]) * acc(w_lat);
+    // the filter's height and speed errors, then the servo following them
+    // (|e| ≤ |e_c| + |e_ff|/ω, |ė| ≤ 2ω|e_c| + 2|e_ff|)
+    let dz_f = (h / tau_z) * c.j_pos[2] * acc(1.0 / tau_z);
+    let dv_f = (h / tau_v) * c.j_vel[2] * acc(1.0 / tau_v);
+    let w_v = ia.vertical.bandwidth_rad_s;
+    let vert_pos = late * (dz_f + dv_f / w_v);
+    let vert_rate = late * 2.0 * (w_v * dz_f + dv_f);
+    let w_yaw = ia.yaw.bandwidth_rad_s;
+    let yaw = late * gain(w_yaw) * c.j_yaw * acc(w_yaw);
     // (iii)
     let sea = rec.inputs.sea.as_ref().expect("a sea");
     let lever = sea.rail.x_m.abs() + rec.rail_length_m + sea.rail.z_m.abs();
