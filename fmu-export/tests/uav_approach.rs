@@ -317,6 +317,7 @@ fn campaign_seeds_beyond_32_bits_through_seed_u64() {
         init(&s, &[]);
         assert_eq!(s.get_string("seed_u64").unwrap(), "");
     });
+}
 
 /// The aircraft on the landing's own grid whatever the communication step:
 /// stepped at H = 1 ms and 5 ms (both divide every grid step) with the step
