@@ -680,17 +680,6 @@ unsafe fn set_values<M: CoSimModel, T: Copy>(
     }
 }
 
-fn check_bounds(v: &Variable, x: f64) -> Result<(), String> {
-    if v.min.is_some_and(|lo| x < lo) || v.max.is_some_and(|hi| x > hi) {
-        return Err(format!(
-            "value {x} outside [{}, {}]",
-            v.min.map_or("-inf".into(), crate::xml::fmt_real),
-            v.max.map_or("inf".into(), crate::xml::fmt_real)
-        ));
-    }
-    Ok(())
-}
-
 pub unsafe extern "C" fn fmi2SetReal<M: CoSimModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -705,12 +694,7 @@ pub unsafe extern "C" fn fmi2SetReal<M: CoSimModel>(
             vr,
             nvr,
             value,
-            |v, x| {
-                if !x.is_finite() {
-                    return Err(format!("value {x} is not finite"));
-                }
-                check_bounds(v, x)
-            },
+            |v, x| v.check_value(x),
             |m, r, x| m.set_real(r, x),
         )
     }
@@ -730,7 +714,7 @@ pub unsafe extern "C" fn fmi2SetInteger<M: CoSimModel>(
             vr,
             nvr,
             value,
-            |v, x| check_bounds(v, x as f64),
+            |v, x| v.check_value(x as f64),
             |m, r, x| m.set_integer(r, x),
         )
     }

@@ -344,16 +344,8 @@ pub(crate) fn check_declared_ranges<M: CoSimModel>(model: &M) -> Result<(), Stri
             VarType::Integer => f64::from(model.get_integer(v.value_reference)?),
             _ => continue,
         };
-        let inside =
-            x.is_finite() && v.min.is_none_or(|lo| x >= lo) && v.max.is_none_or(|hi| x <= hi);
-        if !inside {
-            return Err(format!(
-                "serialized state holds '{}' = {x}, outside its declared range [{}, {}]",
-                v.name,
-                v.min.map_or("-inf".into(), crate::xml::fmt_real),
-                v.max.map_or("inf".into(), crate::xml::fmt_real)
-            ));
-        }
+        v.check_value(x)
+            .map_err(|e| format!("serialized state holds '{}' = {x}: {e}", v.name))?;
     }
     Ok(())
 }
@@ -403,8 +395,10 @@ pub(crate) fn type_name(t: VarType) -> &'static str {
 ///
 /// Deserialisation checks, in order: header, version, length and checksum
 /// (any changed byte is rejected), GUID, machine state, finite times, the
-/// model's own checks ([`CoSimModel::deserialize`]), and that every Real and
-/// Integer parameter and input is finite and inside its declared [min, max].
+/// model's own checks ([`CoSimModel::deserialize`]), that every Real and
+/// Integer parameter and input is finite and inside its declared [min, max],
+/// and that the model's own record of time agrees with the restored clock
+/// ([`CoSimModel::check_restored_time`]).
 pub(crate) const SER_HEADER: &[u8; 8] = b"ELKFMU2S";
 /// Format version: 1 without checksum (no longer accepted), 2 with.
 pub(crate) const SER_VERSION: u32 = 2;
@@ -483,6 +477,9 @@ pub(crate) fn deserialize_snapshot<M: CoSimModel>(
     }
     let model = M::deserialize(model_bytes)?;
     check_declared_ranges(&model)?;
+    model
+        .check_restored_time(time, start_time)
+        .map_err(|e| format!("serialized state rejected: {e}"))?;
     Ok(Snapshot {
         state,
         time,

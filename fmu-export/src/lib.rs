@@ -125,6 +125,16 @@ pub trait CoSimModel: Clone + Send + 'static {
     /// [min, max] of parameters and inputs afterwards.
     fn deserialize(bytes: &[u8]) -> Result<Self, String>;
 
+    /// Called on a deserialised state (after [`CoSimModel::deserialize`] and
+    /// the declared-range check) with the layer's restored clock: `time`
+    /// (the current communication point) and `start_time`. Reject a state
+    /// whose own record of time disagrees, e.g. a step log whose steps do not
+    /// follow on from each other or do not add up to `time`
+    /// ([`crate::state_bytes::check_step_times`]). Default: accept.
+    fn check_restored_time(&self, _time: f64, _start_time: f64) -> Result<(), String> {
+        Ok(())
+    }
+
     /// Called by `fmi2SetFMUstate` before `state` replaces `self`: reject a
     /// state whose configuration does not fit this instance (e.g. a take-off
     /// state into a landing instance). Default: accept.

@@ -111,3 +111,74 @@ impl<'a> ByteReader<'a> {
         }
     }
 }
+
+/// A restored step log — each doStep's `(currentCommunicationPoint, h)` in
+/// order — against the layer's restored clock: the first step starts at
+/// `start_time`, each next one where the previous ended (within
+/// [`crate::abi::time_tolerance`], the drift fmi2DoStep accepts), and the
+/// last ends exactly at `time` (the layer's clock is `t + h` of the last
+/// successful step). `unlogged_tail`: steps after the model's end are not
+/// logged (ElektRail's landing mode), so the clock may be later than the
+/// log's end. An empty log: `time` = `start_time` (or later with `unlogged_tail`).
+/// Errors name the step.
+pub fn check_step_times(
+    steps: impl IntoIterator<Item = (f64, f64)>,
+    start_time: f64,
+    time: f64,
+    unlogged_tail: bool,
+) -> Result<(), String> {
+    use crate::abi::time_tolerance;
+    let mut end = start_time;
+    for (i, (t, h)) in steps.into_iter().enumerate() {
+        if !(t.is_finite() && h.is_finite() && h > 0.0) {
+            return Err(format!("step record {i}: t = {t}, h = {h}"));
+        }
+        if (t - end).abs() > time_tolerance(end) {
+            return Err(format!(
+                "step record {i} starts at t = {t}, but the previous step ended at {end} (startTime {start_time})"
+            ));
+        }
+        end = t + h;
+    }
+    let ok = if unlogged_tail {
+        time >= end - time_tolerance(end)
+    } else {
+        time.to_bits() == end.to_bits()
+    };
+    if !ok {
+        return Err(format!(
+            "the logged steps end at t = {end}, the state's time is {time}"
+        ));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::check_step_times;
+
+    #[test]
+    fn step_times_must_add_up() {
+        let log = [(0.5, 0.1), (0.6, 0.2), (0.6 + 0.2, 0.05)];
+        let end = 0.6 + 0.2 + 0.05;
+        assert!(check_step_times(log, 0.5, end, false).is_ok());
+        assert!(check_step_times(log, 0.5, end + 1e-6, false).is_err());
+        assert!(check_step_times(log, 0.5, end + 1.0, true).is_ok());
+        assert!(check_step_times(log, 0.5, end - 1e-6, true).is_err());
+        assert!(check_step_times(log, 0.4, end, false).is_err());
+        // a gap, an overlap
+        assert!(check_step_times([(0.0, 0.1), (0.2, 0.1)], 0.0, 0.3, false).is_err());
+        assert!(check_step_times([(0.0, 0.1), (0.05, 0.1)], 0.0, 0.15, false).is_err());
+        // within the communication-point tolerance
+        assert!(check_step_times(
+            [(0.0, 0.1), (0.1 + 1e-13, 0.1)],
+            0.0,
+            0.1 + 1e-13 + 0.1,
+            false
+        )
+        .is_ok());
+        assert!(check_step_times([], 2.0, 2.0, false).is_ok());
+        assert!(check_step_times([], 2.0, 2.5, false).is_err());
+        assert!(check_step_times([(0.0, -0.1)], 0.0, -0.1, false).is_err());
+    }
+}

@@ -207,6 +207,24 @@ impl Variable {
         self
     }
 
+    /// `x` is a value this variable may hold: finite and inside its declared
+    /// `[min, max]`. The one check behind fmi2SetReal/fmi2SetInteger, a
+    /// restored state's parameters and inputs, and the inputs in a restored
+    /// step log (review 4, F3: a replayed log was held to ±1e9 only).
+    pub fn check_value(&self, x: f64) -> Result<(), String> {
+        if !x.is_finite() {
+            return Err(format!("value {x} is not finite"));
+        }
+        if self.min.is_some_and(|lo| x < lo) || self.max.is_some_and(|hi| x > hi) {
+            return Err(format!(
+                "value {x} outside [{}, {}]",
+                self.min.map_or("-inf".into(), crate::xml::fmt_real),
+                self.max.map_or("inf".into(), crate::xml::fmt_real)
+            ));
+        }
+        Ok(())
+    }
+
     /// The effective `initial` (explicit, or the FMI 2.0 default for the combination).
     pub fn effective_initial(&self) -> Option<Initial> {
         if let Some(i) = self.initial {
@@ -242,6 +260,16 @@ impl Variable {
             }
         }
     }
+}
+
+/// [`Variable::check_value`] of the variable with value reference `vr` in
+/// `vars`, the message naming it.
+pub fn check_declared(vars: &[Variable], vr: u32, x: f64) -> Result<(), String> {
+    let v = vars
+        .iter()
+        .find(|v| v.value_reference == vr)
+        .ok_or_else(|| format!("no variable with value reference {vr}"))?;
+    v.check_value(x).map_err(|e| format!("'{}': {e}", v.name))
 }
 
 /// The phases in which fmi2SetXXX is allowed at all.

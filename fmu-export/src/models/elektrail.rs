@@ -983,6 +983,22 @@ impl CoSimModel for ElektRail {
         Ok(m)
     }
 
+    /// Landing mode: the step log against the restored clock (and startTime).
+    fn check_restored_time(&self, time: f64, start_time: f64) -> Result<(), String> {
+        if self.operation != LANDING_MODE || !self.landing.started {
+            return Ok(());
+        }
+        if self.start_time.to_bits() != start_time.to_bits() {
+            return Err(format!(
+                "landing mode: startTime {} differs from the layer's {start_time}",
+                self.start_time
+            ));
+        }
+        self.landing
+            .check_times(time, start_time)
+            .map_err(|e| format!("landing mode: {e}"))
+    }
+
     /// The configuration (operation, eom_form) is the instance's own: a
     /// take-off state does not load into a landing instance.
     fn check_restore(&self, state: &Self) -> Result<(), String> {

@@ -118,25 +118,39 @@ pub struct LandingFmuInputs {
     pub platform: [f64; 18],
 }
 
-/// Largest magnitude a landing-mode input may hold (the tightest declared
-/// bounds are in elektrail.rs; this bounds a replayed log) [SI].
-const INPUT_ABS_MAX: f64 = 1e9;
-
 impl LandingFmuInputs {
-    /// Every value finite and within ±[`INPUT_ABS_MAX`].
-    pub fn check(&self) -> Result<(), String> {
-        let bad = self
-            .uav
-            .iter()
-            .chain(&self.nav)
-            .chain(&self.platform)
-            .find(|x| !(x.is_finite() && x.abs() <= INPUT_ABS_MAX));
-        match bad {
-            Some(x) => Err(format!(
-                "input value {x} is not finite or beyond ±{INPUT_ABS_MAX:e}"
-            )),
-            None => Ok(()),
+    /// Every value (and the headwind `wind.headwind`, when given) finite and inside its
+    /// variable's declared [min, max] in ElektRail's table — the bounds
+    /// fmi2SetReal holds a live input to, so a replayed step log cannot
+    /// drive the controller with values a live call would refuse (review 4,
+    /// F3; before, a log was held to ±1e9 only). Errors name the variable.
+    pub fn check(&self, headwind: Option<f64>) -> Result<(), String> {
+        use super::elektrail::{vr, ElektRail};
+        use crate::CoSimModel;
+        let blocks: [(u32, &[f64]); 3] = [
+            (vr::UAV_X, &self.uav),
+            (vr::NAV_X, &self.nav),
+            (vr::PLATFORM, &self.platform),
+        ];
+        for v in ElektRail::variables() {
+            let r = v.value_reference;
+            let x = if r == vr::HEADWIND {
+                match headwind {
+                    Some(h) => h,
+                    None => continue,
+                }
+            } else {
+                match blocks
+                    .iter()
+                    .find(|(r0, xs)| (*r0..*r0 + xs.len() as u32).contains(&r))
+                {
+                    Some((r0, xs)) => xs[(r - r0) as usize],
+                    None => continue,
+                }
+            };
+            v.check_value(x).map_err(|e| format!("'{}': {e}", v.name))?;
         }
+        Ok(())
     }
 
     /// The controller's held inputs at local time τ = t − startTime.
@@ -314,10 +328,7 @@ impl LandingMode {
             // so it is neither logged nor counted against MAX_STEPS — a
             // master may step on past the end for as long as it likes
             // (review 4, F1: fmi2Error at 500 000 steps after the end)
-            self.inputs.check()?;
-            if !headwind.is_finite() {
-                return Err(format!("wind.headwind = {headwind} is not finite"));
-            }
+            self.inputs.check(Some(headwind))?;
             return Ok(());
         }
         if self.log.len() >= MAX_STEPS {
@@ -325,10 +336,7 @@ impl LandingMode {
                 "{MAX_STEPS} communication steps recorded (the FMU state replays them): the limit of one instance"
             ));
         }
-        self.inputs.check()?;
-        if !headwind.is_finite() {
-            return Err(format!("wind.headwind = {headwind} is not finite"));
-        }
+        self.inputs.check(Some(headwind))?;
         let ctl = self.ctl.as_ref().ok_or("doStep before initialisation")?;
         let mut next = ctl.clone();
         let held = self.inputs.held(headwind, start_time);
@@ -384,7 +392,7 @@ impl LandingMode {
         let inputs = self.inputs;
         self.start(params, x_br_i, rtol)?;
         for l in &log {
-            if !(l.t.is_finite() && l.h.is_finite() && l.h > 0.0 && l.headwind.is_finite()) {
+            if !(l.t.is_finite() && l.h.is_finite() && l.h > 0.0) {
                 return Err(format!("invalid step record at t = {}", l.t));
             }
             self.inputs = l.inputs;
@@ -410,7 +418,7 @@ impl LandingMode {
         if p.rail.iter().any(|x| !x.is_finite()) {
             return Err("rail.* not finite".into());
         }
-        self.inputs.check()?;
+        self.inputs.check(None)?;
         if !self.started && !self.log.is_empty() {
             return Err("steps recorded before initialisation".into());
         }
@@ -421,9 +429,27 @@ impl LandingMode {
             ));
         }
         for l in &self.log {
-            l.inputs.check()?;
+            l.inputs
+                .check(Some(l.headwind))
+                .map_err(|e| format!("step record at t = {}: {e}", l.t))?;
         }
         Ok(())
+    }
+
+    /// The step log against the restored clock (`time`, `start_time`): the
+    /// steps follow on from startTime and end at `time`, or before it once
+    /// the landing has ended (later steps are not logged). Call after
+    /// [`Self::replay`].
+    pub fn check_times(&self, time: f64, start_time: f64) -> Result<(), String> {
+        if !self.started {
+            return Ok(());
+        }
+        crate::state_bytes::check_step_times(
+            self.log.iter().map(|l| (l.t, l.h)),
+            start_time,
+            time,
+            self.ended(),
+        )
     }
 
     /// The outputs (running placeholders before the first step).

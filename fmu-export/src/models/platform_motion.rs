@@ -600,6 +600,20 @@ impl CoSimModel for PlatformMotion {
         Ok(())
     }
 
+    /// After initialisation the sampled time is the layer's clock and the
+    /// start time its startTime (the outputs are the motion at that time).
+    fn check_restored_time(&self, time: f64, start_time: f64) -> Result<(), String> {
+        if self.motion.is_some()
+            && (self.t.to_bits() != time.to_bits() || self.start.to_bits() != start_time.to_bits())
+        {
+            return Err(format!(
+                "PlatformMotion state: sampled at t = {} from startTime {}, the state's time is {time} from {start_time}",
+                self.t, self.start
+            ));
+        }
+        Ok(())
+    }
+
     /// Parameters + time: the motion is a deterministic function of the
     /// parameters, so deserialising rebuilds it and re-samples at `t`.
     fn serialize(&self) -> Vec<u8> {

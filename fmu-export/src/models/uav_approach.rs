@@ -756,6 +756,26 @@ impl CoSimModel for UavApproach {
         Ok(())
     }
 
+    /// The step log follows on from startTime and ends at the restored time.
+    fn check_restored_time(&self, time: f64, start_time: f64) -> Result<(), String> {
+        if self.sim.is_none() {
+            return Ok(());
+        }
+        if self.start_time.to_bits() != start_time.to_bits() {
+            return Err(format!(
+                "UavApproach state: startTime {} differs from the layer's {start_time}",
+                self.start_time
+            ));
+        }
+        crate::state_bytes::check_step_times(
+            self.log.iter().map(|l| (l.t, l.h)),
+            start_time,
+            time,
+            false,
+        )
+        .map_err(|e| format!("UavApproach state: {e}"))
+    }
+
     fn serialize(&self) -> Vec<u8> {
         let p = &self.p;
         let mut w = ByteWriter::new();
@@ -848,10 +868,13 @@ impl CoSimModel for UavApproach {
                 wave_off: r.bool()?,
                 sched: read_sched(&mut r)?,
             };
-            if !(l.t.is_finite() && l.h.is_finite() && l.h > 0.0)
-                || l.f.iter().any(|v| !(v.is_finite() && v.abs() <= F_MAX))
-            {
+            if !(l.t.is_finite() && l.h.is_finite() && l.h > 0.0) {
                 return Err(format!("UavApproach state: invalid step record {l:?}"));
+            }
+            // the logged inputs within their declared bounds, as fmi2SetReal holds them
+            for (i, &f) in l.f.iter().enumerate() {
+                crate::variables::check_declared(VARIABLES, vr::F_X + i as u32, f)
+                    .map_err(|e| format!("UavApproach state: step record at t = {}: {e}", l.t))?;
             }
             log.push(l);
         }
