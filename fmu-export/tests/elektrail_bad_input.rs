@@ -1,19 +1,18 @@
 //! Bad input against ElektRail's C ABI (issue 3, item 4): the model-specific
 //! cases (fixed parameters after initialisation, NaN/inf inputs, invalid
 //! parameter values caught at fmi2ExitInitializationMode with the FMU variable
-//! named, operation outside {1, 2, 3}) and the generic ones (NULL pointers,
-//! unknown value references, wrong GUID/fmuType, NULL callbacks, step size,
-//! communication point, resource URIs). Every case runs against the generic
+//! named, operation outside {1, 2, 3}, the gaps of its value-reference table,
+//! inputs beyond their declared bounds). Every case runs against the generic
 //! in-process functions and against the packaged ElektRail.so. The generic
-//! layer's full suite (state machine, status queries, panics, logging, ...)
-//! is `bad_input.rs` on the Oscillator test model.
+//! bad-call suite (NULL and foreign components, instantiation and resource
+//! URIs, NULL arrays, variability, atomic rejection, step size and
+//! communication point, state machine, status queries, logging, FMU state,
+//! independent instances) runs on ElektRail too: `bad_calls.rs`.
 mod common;
 
-use elektrail_fmu::harness::{Fmi2Api, LogSink, Slave};
+use elektrail_fmu::harness::{Fmi2Api, Slave};
 use elektrail_fmu::models::elektrail::{vr, ElektRail};
 use elektrail_fmu::sys::*;
-use elektrail_fmu::CoSimModel;
-use std::ffi::CString;
 use std::ptr::{null, null_mut};
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
@@ -328,91 +327,6 @@ fn unknown_references_null_pointers_and_wrong_types() {
         // NULL component: fmi2Error, nobody to tell.
         assert_eq!((api.do_step.unwrap())(null_mut(), 0.0, 0.1, 1), ERR);
         assert_eq!((api.get_real.unwrap())(null_mut(), &vr::X, 1, &mut x), ERR);
-    });
-}
-
-#[test]
-fn step_size_and_communication_point() {
-    with_both(|api| {
-        for h in [0.0, -0.01, f64::NAN, f64::INFINITY] {
-            let s = initialized(api);
-            expect_err(&s, do_step(api, &s, 0.0, h), &["communicationStepSize"]);
-        }
-        let s = initialized(api);
-        expect_err(
-            &s,
-            do_step(api, &s, 0.5, 0.01),
-            &["does not match the FMU time 0"],
-        );
-        // Float drift in the communication point is accepted.
-        let s = initialized(api);
-        let mut t = 0.0;
-        for _ in 0..10 {
-            assert_eq!(do_step(api, &s, t, 0.1), OK);
-            t += 0.1; // 0.9999999999999999 after ten steps
-        }
-        assert_eq!(do_step(api, &s, 1.0, 0.1), OK);
-    });
-}
-
-fn instantiate_raw(
-    api: &Fmi2Api,
-    ty: fmi2Type,
-    guid: Option<&str>,
-    res: Option<&str>,
-    cb: *const fmi2CallbackFunctions,
-) -> fmi2Component {
-    let name = CString::new("i").unwrap();
-    let guid = guid.map(|n| CString::new(n).unwrap());
-    let res = res.map(|n| CString::new(n).unwrap());
-    let p = |s: &Option<CString>| s.as_ref().map_or(null(), |s| s.as_ptr());
-    unsafe { (api.instantiate.unwrap())(name.as_ptr(), ty, p(&guid), p(&res), cb, 0, 0) }
-}
-
-#[test]
-fn instantiate_rejects_wrong_guid_type_and_callbacks() {
-    with_both(|api| {
-        let guid = ElektRail::guid();
-        let g = Some(guid.as_str());
-        let cs = fmi2Type_fmi2CoSimulation;
-        assert!(instantiate_raw(api, cs, g, None, null()).is_null());
-        let sink = LogSink::new();
-        let mut cb = sink.callbacks();
-        cb.logger = None;
-        assert!(instantiate_raw(api, cs, g, None, &cb).is_null());
-        let cb = sink.callbacks();
-        let reject = |ty, guid: Option<&str>, res: Option<&str>, needle: &str| {
-            sink.take();
-            assert!(
-                instantiate_raw(api, ty, guid, res, &cb).is_null(),
-                "{needle}"
-            );
-            let recs = sink.take();
-            assert!(
-                recs.iter()
-                    .any(|r| r.status == ERR && r.message.contains(needle)),
-                "{needle}: {recs:?}"
-            );
-        };
-        // The Oscillator's GUID, or an older ElektRail interface.
-        reject(
-            cs,
-            Some("{b5a1e7b0-0000-4000-8000-000000000000}"),
-            None,
-            "does not match",
-        );
-        reject(cs, None, None, "fmuGUID is NULL");
-        reject(fmi2Type_fmi2ModelExchange, g, None, "fmi2ModelExchange");
-        reject(cs, g, Some("file://server/share/res"), "remote host");
-        reject(cs, g, Some("file:///tmp/bad%zz"), "percent-encoding");
-        for ok in [
-            Some("file:/tmp/some%20dir/resources"),
-            Some("file:///tmp/some%20dir/resources/"),
-        ] {
-            let c = instantiate_raw(api, cs, g, ok, &cb);
-            assert!(!c.is_null(), "{ok:?}: {:?}", sink.take());
-            unsafe { (api.free_instance.unwrap())(c) };
-        }
     });
 }
 

@@ -2,6 +2,8 @@
 //! test binary.
 #![allow(dead_code)]
 
+pub mod bad_calls;
+
 use elektrail_fmu::models;
 use elektrail_fmu::packaging::{build_and_package, Profile};
 use std::path::PathBuf;
