@@ -205,17 +205,21 @@ pub fn derived_tolerance(c: &Changes, rec: &LandingRecord) -> [f64; 12] {
 }
 
 /// Largest ratio |Δ margin| / tolerance over the criteria (equal margins,
-/// e.g. both −1e300, count 0) and its criterion.
+/// e.g. both −1e300, count 0) and its criterion. A NaN anywhere (a margin of
+/// either run, or the tolerance) is infinitely far: it must fail the
+/// `ratio <= 1` assertions, not count as 0 (review 5 F5).
 pub fn worst_ratio(a: &[f64; 12], b: &[f64; 12], tol: &[f64; 12]) -> (f64, &'static str) {
     let mut w = (0.0, "");
     for i in 0..12 {
-        let d = if a[i] == b[i] {
+        let r = if a[i].is_nan() || b[i].is_nan() || tol[i].is_nan() {
+            f64::INFINITY
+        } else if a[i] == b[i] {
             0.0
         } else {
-            (a[i] - b[i]).abs()
+            (a[i] - b[i]).abs() / tol[i]
         };
-        if d / tol[i] > w.0 {
-            w = (d / tol[i], MARGIN_KEYS[i].key());
+        if r > w.0 || (r.is_infinite() && w.1.is_empty()) {
+            w = (r, MARGIN_KEYS[i].key());
         }
     }
     w
