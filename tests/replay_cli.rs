@@ -274,7 +274,10 @@ fn usage_error(args: &[&str], stdin: &str) -> String {
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
-    c.stdin.take().unwrap().write_all(stdin.as_bytes()).unwrap();
+    // a command refused before it reads stdin closes the pipe: not an error here
+    if let Err(e) = c.stdin.take().unwrap().write_all(stdin.as_bytes()) {
+        assert_eq!(e.kind(), std::io::ErrorKind::BrokenPipe, "{e}");
+    }
     let out = c.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr).to_string();
     assert_eq!(out.status.code(), Some(2), "{args:?} {stdin}: {err}");
@@ -526,4 +529,120 @@ fn campaign_take_off_rows_replay_with_launch() {
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("elektrail launch --inputs"));
+}
+
+/// Review 5, F1-F3 (reproductions from /tmp/rv5cmp, on a barge-parametric
+/// record written here): a coupling with every value in range that asks for
+/// 6e7 steps, values that passed the checks and failed later without the
+/// file's name (x_br_i below the carriage start, Hs 1e-300, a natural
+/// period of 1e300 s, a rail heading of -1e300 rad), and `--seed` over a
+/// record: the replay's record is the direct run's byte for byte.
+#[test]
+fn review5_replay_findings() {
+    let (d5, d6, r6) = (tmp("rv5_d5.json"), tmp("rv5_d6.json"), tmp("rv5_r6.json"));
+    let sea = ["--hs", "2", "--tp", "8", "--platform", "barge-parametric"];
+    let direct = |seed: &str, rec: &Path| {
+        let out = bin()
+            .arg("land")
+            .args(sea)
+            .args(["--seed", seed, "--record"])
+            .arg(rec)
+            .output()
+            .unwrap();
+        assert!(matches!(out.status.code(), Some(0 | 1)), "{out:?}");
+    };
+    direct("5", &d5);
+    direct("6", &d6);
+    // F3: seed 5's record replayed with --seed 6 is seed 6's record
+    let out = bin()
+        .args(["land", "--seed", "6", "--inputs"])
+        .arg(&d5)
+        .arg("--record")
+        .arg(&r6)
+        .output()
+        .unwrap();
+    assert!(matches!(out.status.code(), Some(0 | 1)), "{out:?}");
+    assert!(
+        std::fs::read(&d6).unwrap() == std::fs::read(&r6).unwrap(),
+        "the replay with --seed 6 is not the direct run's record"
+    );
+    let rec: serde_json::Value = serde_json::from_slice(&std::fs::read(&d5).unwrap()).unwrap();
+    let edited = |f: &dyn Fn(&mut serde_json::Value)| {
+        let mut r = rec.clone();
+        f(&mut r["inputs"]);
+        r.to_string()
+    };
+    // F1: 6e7 coupling steps (slow5.json): refused at once, named
+    let slow = edited(&|i| {
+        for k in ["dt_approach_s", "dt_s", "dt_window_s", "dt_rail_s"] {
+            i["coupling"][k] = 1e-5.into();
+        }
+        i["coupling"]["t_max_s"] = 600.into();
+        i["approach"]["distance_m"] = 5000.into();
+    });
+    let e = usage_error(&["land", "--inputs", "-"], &slow);
+    assert!(
+        e.contains("--inputs stdin: inputs.coupling.t_max_s") && e.contains("1e6 steps"),
+        "{e}"
+    );
+    // F1: full-rate deck with 100 000 components over 600 s (slow6.json at 600 s)
+    let deck = edited(&|i| {
+        i["coupling"]["deck_node_s"] = 0.into();
+        i["coupling"]["t_max_s"] = 600.into();
+        i["sea"]["synthesis"]["n_components"] = 100_000.into();
+    });
+    let e = usage_error(&["land", "--inputs", "-"], &deck);
+    assert!(e.contains("inputs.sea.synthesis.n_components"), "{e}");
+    // F2: each named by the file and its field
+    for (f, field) in [
+        (
+            &(|i: &mut serde_json::Value| i["x_br_i"] = 1e-300.into())
+                as &dyn Fn(&mut serde_json::Value),
+            "inputs.x_br_i",
+        ),
+        (
+            &|i: &mut serde_json::Value| {
+                i["sea"]["sea"]["spectrum"]["Jonswap"]["hs"] = 1e-300.into()
+            },
+            "inputs.sea.hs_m",
+        ),
+        (
+            &|i: &mut serde_json::Value| {
+                i["sea"]["response"]["Parametric"]["heave"]["natural_period_s"] = 1e300.into()
+            },
+            "natural_period_s",
+        ),
+        (
+            &|i: &mut serde_json::Value| i["sea"]["rail"]["axis_heading_rad"] = (-1e300).into(),
+            "rail_axis_heading_rad",
+        ),
+    ] {
+        let e = usage_error(&["land", "--inputs", "-"], &edited(f));
+        assert!(
+            e.contains("--inputs stdin: inputs") && e.contains(field),
+            "{e}"
+        );
+        assert!(!e.contains("underflow") && !e.contains("NaN"), "{e}");
+    }
+    // the launch: a natural period of 1e300 s was a NaN aircraft state
+    let e = usage_error(
+        &["launch", "--inputs", "-", "--seed", "1"],
+        r#"{"sea": {"sea": {"spectrum": {"Jonswap": {"hs": 2.0, "tp": 8.0, "gamma": 2.0}}, "mean_direction_rad": 0.0, "spreading": null},
+        "synthesis": {"n_components": 200, "seed": 0, "frequency_mode": "RandomWithinBin", "random_amplitudes": false, "omega_range": null, "anchor_interval": 256, "bin_mix": 0.5, "jitter": 0.5},
+        "response": {"Parametric": {"surge": null, "sway": null, "heave": {"natural_period_s": 1e300, "damping_ratio": 0.1, "static_gain": 1.0, "rolloff_depth_m": 0.0, "length_m": 0.0, "beam_m": 0.0}, "roll": null, "pitch": null}},
+        "platform_heading_rad": 0.0, "rail": {"x_m": 0.0, "y_m": 0.0, "z_m": 10.0, "axis_heading_rad": 0.0}}}"#,
+    );
+    assert!(
+        e.contains("--inputs stdin: sea") && e.contains("natural_period_s"),
+        "{e}"
+    );
+    // the CLI option too (was "carriage model: step size underflow")
+    let e = usage_error(
+        &["land", "--hs", "2", "--tp", "8", "--rail-heading", "1e300"],
+        "",
+    );
+    assert!(
+        e.contains("rail_axis_heading_rad") && e.contains("2π"),
+        "{e}"
+    );
 }

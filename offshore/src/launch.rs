@@ -128,9 +128,20 @@ impl LaunchInputs {
             check("rail_length_m", l, 1.0, 1000.0, false, "[1, 1000] m")?;
         }
         if let Some(x) = self.x_br_i {
-            check("x_br_i", x, 0.0, 1000.0, true, "(0, 1000] m")?;
+            // the carriage model's own bound (it starts at x0 < x_br_i)
+            let x0 = elektrail_model::run::x_start(&self.params);
+            check(
+                "x_br_i",
+                x,
+                x0,
+                1000.0,
+                true,
+                &format!("(x0, 1000] m, x0 = {x0} m the carriage start"),
+            )?;
         }
-        self.coupling.validate()
+        self.coupling.validate()?;
+        self.coupling
+            .validate_work(self.sea.as_ref().map(|s| s.synthesis.n_components))
     }
 }
 

@@ -238,13 +238,13 @@ mod tests {
         // a take-off record is not a landing
         let e = landing_from_json(r#"{"release_airspeed_m_s": 25, "inputs": {}}"#).unwrap_err();
         assert!(e.message.contains("elektrail launch"), "{e}");
-        // a coupling that would take more than 5e6 steps
+        // a coupling that would take more than 1e6 steps
         let e = landing_from_json(
             r#"{"coupling": {"dt_approach_s": 1e-5, "dt_s": 1e-5, "dt_window_s": 1e-5, "t_max_s": 600}}"#,
         )
         .unwrap_err();
         assert_eq!(e.path, "coupling.t_max_s", "{e}");
-        assert!(e.message.contains("5e6 steps"), "{e}");
+        assert!(e.message.contains("1e6 steps"), "{e}");
         // the --json summary has no inputs
         let e = landing_from_json(r#"{"command": "land", "record": {}}"#).unwrap_err();
         assert!(e.message.contains("--record"), "{e}");

@@ -96,12 +96,6 @@ impl Default for Coupling {
     }
 }
 
-/// Most coupling steps a landing may be asked for, t_max_s over the smallest
-/// step (assumed bound: 20× the fine reference's 2.4e5; a trace of 5e6 rows
-/// is ≈ 0.7 GB). A replayed file can set any coupling; without the bound
-/// `t_max_s` 600 s at 1e-5 s steps would be 6e7 steps.
-pub const MAX_COUPLING_STEPS: f64 = 5e6;
-
 /// Where the landing is in its step schedule: the carriage-side state the
 /// landing's coupling step depends on ([`Coupling::step_at`]). The landing's
 /// controller reports it (`LandingController::schedule`); ElektRail.fmu's
@@ -222,15 +216,89 @@ impl Coupling {
         )?;
         // the steps a landing may take, and so its time and trace rows
         // (≈ 140 B each): bounded now that inputs can come from a file
-        let h_min = self.dt_approach_s.min(self.dt_s).min(self.dt_window_s);
+        // (review 5, F1; [`MAX_COUPLING_STEPS`])
         check(
             "coupling.t_max_s",
             self.t_max_s,
             1.0,
-            MAX_COUPLING_STEPS * h_min,
+            MAX_COUPLING_STEPS * self.min_step(),
             false,
-            "t_max_s / min(dt_approach_s, dt_s, dt_window_s) <= 5e6 steps",
+            "t_max_s / min(dt_approach_s, dt_s, dt_window_s, dt_rail_s) <= 1e6 steps",
         )
+    }
+}
+
+/// Most coupling steps a landing or take-off may be set up for,
+/// [`Coupling::max_steps`] = `t_max_s` over the smallest of its steps.
+/// Assumed bound of the work (review 5, F1): about 4× the fine reference
+/// ([`Coupling::reference`]: 120 s / 0.5 ms = 240 000); a trace has one row
+/// per step, so it also bounds a trace to 10⁶ rows. Measured at the bound
+/// (a 2400 m approach, every step 0.1 ms, `t_max_s` 100: 972 491 steps):
+/// `land --inputs` 2.6 s and 7 MB RSS, with `--out` 8.6 s, 136 MB RSS and a
+/// 212 MB CSV (wall clock on the shared 2-core machine).
+pub const MAX_COUPLING_STEPS: f64 = 1e6;
+
+/// Most deck-motion synthesis work a landing or take-off may be set up for,
+/// [`Coupling::max_deck_samples`] × `sea.synthesis.n_components` (an
+/// estimate: at full rate the deck is synthesised where it is sampled, not
+/// at every step). Assumed bound of the work (review 5, F1): the reference's
+/// full-rate deck with the default 200 components is 4.8 × 10⁷; the largest
+/// full-rate deck with the default steps (24 000 × 100 000 components,
+/// 2.4 × 10⁹) ran in 2.7 s; 600 s of full-rate deck at 100 000 components
+/// (1.2 × 10¹⁰) is refused.
+pub const MAX_DECK_COMPONENT_SAMPLES: f64 = 1e10;
+
+impl Coupling {
+    /// Upper bound of the number of coupling steps [-]: `t_max_s` over the
+    /// smallest of `dt_approach_s`, `dt_s`, `dt_window_s`, `dt_rail_s`.
+    pub fn max_steps(&self) -> f64 {
+        self.t_max_s / self.min_step()
+    }
+
+    /// The smallest of `dt_approach_s`, `dt_s`, `dt_window_s`, `dt_rail_s` [s].
+    pub fn min_step(&self) -> f64 {
+        self.dt_approach_s
+            .min(self.dt_s)
+            .min(self.dt_window_s)
+            .min(self.dt_rail_s)
+    }
+
+    /// Upper bound of the deck-motion samples [-]: the nodes
+    /// `t_max_s / deck_node_s`, or one per step ([`Self::max_steps`]) when
+    /// `deck_node_s` = 0 (synthesis at every step).
+    pub fn max_deck_samples(&self) -> f64 {
+        if self.deck_node_s > 0.0 {
+            self.t_max_s / self.deck_node_s
+        } else {
+            self.max_steps()
+        }
+    }
+
+    /// The bound of the deck's work (review 5, F1; the steps are bounded by
+    /// [`Self::validate`]): every value can be in its range while together
+    /// they ask for hours and gigabytes. Checked after [`Self::validate`] by [`LandingInputs::validate`] and
+    /// [`crate::LaunchInputs::validate`], with the sea's number of wave
+    /// components (`None` = fixed ground, no synthesis).
+    pub fn validate_work(&self, n_components: Option<usize>) -> Result<(), OffshoreError> {
+        let samples = self.max_deck_samples();
+        if samples.is_nan() || samples > MAX_COUPLING_STEPS {
+            return Err(OffshoreError::input(
+                "coupling.t_max_s / coupling.deck_node_s",
+                format!("{samples:.4e} deck nodes"),
+                "<= 1e6 deck nodes (bound of the work; deck_node_s = 0 synthesises at every step)",
+            ));
+        }
+        if let Some(n) = n_components {
+            let work = samples * n as f64;
+            if work.is_nan() || work > MAX_DECK_COMPONENT_SAMPLES {
+                return Err(OffshoreError::input(
+                    "sea.synthesis.n_components × deck samples (coupling.t_max_s / coupling.deck_node_s, or the steps when 0)",
+                    format!("{n} × {samples:.4e} = {work:.4e}"),
+                    "<= 1e10 component samples (bound of the work; fewer components, a longer deck_node_s or a shorter t_max_s)",
+                ));
+            }
+        }
+        Ok(())
     }
 }
 
@@ -402,21 +470,43 @@ impl LandingInputs {
             check("rail_length_m", l, 1.0, 1000.0, false, "[1, 1000] m")?;
         }
         if let Some(x) = self.x_br_i {
-            check("x_br_i", x, 0.0, 1000.0, true, "(0, 1000] m")?;
+            // the carriage model's own bound (it starts at x0 < x_br_i)
+            let x0 = elektrail_model::run::x_start(&self.params);
+            check(
+                "x_br_i",
+                x,
+                x0,
+                1000.0,
+                true,
+                &format!("(x0, 1000] m, x0 = {x0} m the carriage start"),
+            )?;
         }
-        self.coupling.validate()
+        self.coupling.validate()?;
+        self.coupling
+            .validate_work(self.sea.as_ref().map(|s| s.synthesis.n_components))
     }
 }
 
 /// The sea configuration's numbers that the landing relies on.
 pub(crate) fn validate_sea(sea: &PlatformMotionConfig) -> Result<(), OffshoreError> {
     if let wave_motion::Spectrum::Jonswap(j) = &sea.sea.spectrum {
-        check("sea.hs_m", j.hs(), 0.0, 30.0, true, "(0, 30] m")?;
-        check("sea.tp_s", j.tp(), 0.0, 40.0, true, "(0, 40] s")?;
+        // lower bounds assumed (review 5, F2): below them the spectrum's
+        // energy underflows (Hs 1e-300 m: m0 = 0) or leaves every band
+        // (Tp 1e-300 s: m0 = NaN); a sea below 1 mm is calm (`sea` = null)
+        check("sea.hs_m", j.hs(), 1e-3, 30.0, false, "[0.001, 30] m")?;
+        check("sea.tp_s", j.tp(), 1.0, 40.0, false, "[1, 40] s")?;
     }
     check(
         "sea.rail.x_m",
         sea.rail.x_m,
+        -1e3,
+        1e3,
+        false,
+        "[-1000, 1000] m",
+    )?;
+    check(
+        "sea.rail.y_m",
+        sea.rail.y_m,
         -1e3,
         1e3,
         false,
@@ -507,5 +597,139 @@ mod tests {
         assert_ne!(Seeds::split(8).sea, a.sea);
         // pinned: a change of the derivation changes every campaign's samples
         assert_eq!(splitmix64(0), 0xE220_A839_7B1D_CDAF);
+    }
+
+    fn barge_parametric() -> PlatformMotionConfig {
+        PlatformMotionConfig::preset(2.0, 8.0, wave_motion::PlatformPreset::BargeParametric, 5)
+            .unwrap()
+    }
+
+    fn field_of(e: OffshoreError) -> String {
+        match e {
+            OffshoreError::Input { field, .. } => field,
+            e => panic!("not an input error: {e}"),
+        }
+    }
+
+    /// Review 5, F1 (/tmp/rv5cmp/slow4.json, slow5.json, slow6.json): every
+    /// value in its range, together hours of work and gigabytes of trace.
+    #[test]
+    fn the_work_of_a_coupling_is_bounded() {
+        let fine = Coupling {
+            dt_approach_s: 1e-5,
+            dt_s: 1e-5,
+            dt_window_s: 1e-5,
+            dt_rail_s: 1e-5,
+            t_max_s: 600.0,
+            ..Coupling::default()
+        };
+        // each value is in its range, together 6e7 steps
+        assert_eq!(field_of(fine.validate().unwrap_err()), "coupling.t_max_s");
+        let mut i = LandingInputs {
+            sea: Some(barge_parametric()),
+            coupling: fine,
+            ..LandingInputs::default()
+        };
+        assert!((fine.max_steps() - 6e7).abs() < 1.0);
+        assert_eq!(field_of(i.validate().unwrap_err()), "coupling.t_max_s");
+        // dt_rail_s alone is enough to ask for the steps
+        i.coupling = Coupling {
+            dt_rail_s: 1e-5,
+            ..Coupling::default()
+        };
+        assert_eq!(field_of(i.validate().unwrap_err()), "coupling.t_max_s");
+        // tiny deck nodes: 1.2e11 nodes kept in memory
+        i.coupling = Coupling {
+            deck_node_s: 1e-9,
+            ..Coupling::default()
+        };
+        assert_eq!(
+            field_of(i.validate().unwrap_err()),
+            "coupling.t_max_s / coupling.deck_node_s"
+        );
+        // full-rate deck, 100 000 components, 600 s: 1.2e10 component samples
+        let mut sea = barge_parametric();
+        sea.synthesis.n_components = 100_000;
+        i.sea = Some(sea.clone());
+        i.coupling = Coupling {
+            deck_node_s: 0.0,
+            t_max_s: 600.0,
+            ..Coupling::default()
+        };
+        assert!(field_of(i.validate().unwrap_err()).starts_with("sea.synthesis.n_components"));
+        // ... the same at 120 s (2.4e9, 2.7 s) and every coupling the code uses pass
+        i.coupling.t_max_s = 120.0;
+        i.validate().unwrap();
+        for c in [Coupling::default(), Coupling::reference()] {
+            let i = LandingInputs {
+                sea: Some(barge_parametric()),
+                coupling: c,
+                ..LandingInputs::default()
+            };
+            i.validate().unwrap();
+        }
+        // fixed ground: no deck synthesis, the step bound still holds
+        let i = LandingInputs {
+            coupling: fine,
+            ..LandingInputs::default()
+        };
+        assert!(i.validate().is_err());
+        // the take-off: the same bound
+        let l = crate::LaunchInputs {
+            coupling: fine,
+            ..crate::LaunchInputs::default()
+        };
+        assert_eq!(field_of(l.validate().unwrap_err()), "coupling.t_max_s");
+        let l = crate::LaunchInputs {
+            sea: Some(sea),
+            coupling: Coupling {
+                deck_node_s: 0.0,
+                t_max_s: 600.0,
+                ..Coupling::default()
+            },
+            ..crate::LaunchInputs::default()
+        };
+        assert!(field_of(l.validate().unwrap_err()).starts_with("sea.synthesis.n_components"));
+    }
+
+    /// Review 5, F2: x_br_i in (0, 1000] passed validate and was refused by
+    /// the carriage model (x_br_i > x0); hs and tp near 0 passed and ran
+    /// into m0 = 0 / NaN in the synthesis.
+    #[test]
+    fn x_br_i_and_the_sea_are_checked_where_the_model_needs_them() {
+        let x0 = elektrail_model::run::x_start(&Parameters::default());
+        for x in [1e-300, x0] {
+            let i = LandingInputs {
+                x_br_i: Some(x),
+                ..LandingInputs::default()
+            };
+            assert_eq!(field_of(i.validate().unwrap_err()), "x_br_i");
+            let l = crate::LaunchInputs {
+                x_br_i: Some(x),
+                ..crate::LaunchInputs::default()
+            };
+            assert_eq!(field_of(l.validate().unwrap_err()), "x_br_i");
+        }
+        LandingInputs {
+            x_br_i: Some(x0 + 1.0),
+            ..LandingInputs::default()
+        }
+        .validate()
+        .unwrap();
+        for (hs, tp, field) in [(1e-300, 8.0, "sea.hs_m"), (2.0, 1e-300, "sea.tp_s")] {
+            let Ok(sea) = PlatformMotionConfig::preset(
+                hs,
+                tp,
+                wave_motion::PlatformPreset::BargeParametric,
+                5,
+            ) else {
+                continue; // the constructor refuses it already
+            };
+            let i = LandingInputs {
+                sea: Some(sea),
+                ..LandingInputs::default()
+            };
+            assert_eq!(field_of(i.validate().unwrap_err()), field);
+        }
     }
 }

@@ -7,7 +7,9 @@ use std::path::{Path, PathBuf};
 
 use elektrail_aircraft::{DrydenConfig, Shear, TetherLaw, WindConfig};
 use elektrail_offshore::replay::{self, ReplayInputs};
-use elektrail_offshore::{land_with_trace, LandingInputs, LandingRecord, Tolerances, TraceRow};
+use elektrail_offshore::{
+    land, land_with_trace, LandingInputs, LandingRecord, Tolerances, TraceRow,
+};
 use serde_json::json;
 use wave_motion::PlatformMotionConfig;
 
@@ -290,22 +292,55 @@ pub(crate) fn positive(name: &str, v: Option<f64>) -> Result<Option<f64>, CliErr
 /// tables inline is ≈ 5 MB).
 pub const MAX_INPUTS_BYTES: u64 = 64 << 20;
 
-/// `--inputs FILE` (`-` = stdin) read back through
-/// [`elektrail_offshore::replay`]: the inputs, the seed (`--seed`, else the
-/// record's) and the sea's validity warnings (the rule of every sea option,
-/// [`super::sea::validity_warnings`]; printed to stderr). A bad file is a
-/// usage error naming the file and the field path.
-pub fn replay_inputs<I: ReplayInputs>(
-    file: &Path,
-    seed: Option<u64>,
-    sea: impl Fn(&I) -> Option<&PlatformMotionConfig>,
-) -> Result<(I, u64, Vec<String>), CliError> {
-    let stdin = file.as_os_str() == "-";
-    let name = if stdin {
+/// How `--inputs FILE` is named in messages (`stdin` for `-`).
+fn inputs_name(file: &Path) -> String {
+    if file.as_os_str() == "-" {
         "stdin".to_string()
     } else {
         file.display().to_string()
-    };
+    }
+}
+
+/// An error of the operation run on replayed inputs (raised after the file
+/// was read and validated, e.g. by the sea's synthesis or the carriage
+/// model): named by the file, as the reading errors are (review 5, F2).
+pub fn replay_run_error(file: Option<&Path>, e: elektrail_offshore::OffshoreError) -> CliError {
+    match file {
+        None => CliError::usage(e.to_string()),
+        Some(f) => {
+            let name = inputs_name(f);
+            match e {
+                elektrail_offshore::OffshoreError::Input {
+                    field,
+                    value,
+                    allowed,
+                } => CliError::usage(format!(
+                    "--inputs {name}: inputs.{field}: {value} is invalid: allowed {allowed}"
+                )),
+                elektrail_offshore::OffshoreError::Sea(m) => {
+                    CliError::usage(format!("--inputs {name}: inputs.sea: {m}"))
+                }
+                e => CliError::usage(format!("--inputs {name}: inputs: {e}")),
+            }
+        }
+    }
+}
+
+/// `--inputs FILE` (`-` = stdin, both at most [`MAX_INPUTS_BYTES`]) read
+/// back through [`elektrail_offshore::replay`]: the inputs, the seed
+/// (`--seed`, else the record's) and the sea's validity warnings (the rule
+/// of every sea option, [`super::sea::validity_warnings`]; printed to
+/// stderr). A bad file is a usage error naming the file and the field path.
+/// With `--seed` the sea's `synthesis.seed` is set to it, as a direct run
+/// with `--seed` writes it (the field is replaced by the landing's sea
+/// stream, so only the record changes: it is the direct run's, review 5 F3).
+pub fn replay_inputs<I: ReplayInputs>(
+    file: &Path,
+    seed: Option<u64>,
+    sea: impl Fn(&mut I) -> Option<&mut PlatformMotionConfig>,
+) -> Result<(I, u64, Vec<String>), CliError> {
+    let stdin = file.as_os_str() == "-";
+    let name = inputs_name(file);
     // bounded: `--inputs /dev/zero` must not exhaust memory
     let reader: Box<dyn std::io::Read> = if stdin {
         Box::new(std::io::stdin())
@@ -323,14 +358,18 @@ pub fn replay_inputs<I: ReplayInputs>(
             MAX_INPUTS_BYTES >> 20
         )));
     }
-    let r = replay::from_json::<I>(&text)
+    let mut r = replay::from_json::<I>(&text)
         .map_err(|e| CliError::usage(format!("--inputs {name}: {e}")))?;
+    drop(text);
+    if let (Some(s), Some(c)) = (seed, sea(&mut r.inputs)) {
+        c.synthesis.seed = s;
+    }
     let seed = seed.or(r.seed).ok_or_else(|| {
         CliError::usage(format!(
             "--inputs {name}: a bare inputs object has no seed: add --seed N"
         ))
     })?;
-    let warnings = match sea(&r.inputs) {
+    let warnings = match sea(&mut r.inputs) {
         Some(c) => super::sea::validity_warnings(c)
             .map_err(|e| CliError::usage(format!("--inputs {name}: {}", e.message)))?,
         None => Vec::new(),
@@ -378,10 +417,16 @@ pub fn inputs(a: &LandArgs) -> Result<(LandingInputs, u64, Vec<String>), CliErro
 pub fn run(a: &LandArgs) -> Result<Verdict, CliError> {
     let paths = a.outputs.paths()?;
     let (inp, seed, warnings) = match &a.inputs {
-        Some(f) => replay_inputs::<LandingInputs>(f, a.sea.seed, |i| i.sea.as_ref())?,
+        Some(f) => replay_inputs::<LandingInputs>(f, a.sea.seed, |i| i.sea.as_mut())?,
         None => inputs(a)?,
     };
-    let (r, trace) = land_with_trace(&inp, seed).map_err(|e| CliError::usage(e.to_string()))?;
+    // the trace (one row per step) only when an output shows it (review 5, F1)
+    let run = if paths.0.is_some() || paths.2.is_some() {
+        land_with_trace(&inp, seed)
+    } else {
+        land(&inp, seed).map(|r| (r, Vec::new()))
+    };
+    let (r, trace) = run.map_err(|e| replay_run_error(a.inputs.as_deref(), e))?;
     let ok = r.result == elektrail_offshore::Outcome::Success;
     for line in summary(ok, r.first_failed.as_deref(), &r.margins).lines() {
         say!("{line}");

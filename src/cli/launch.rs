@@ -4,11 +4,12 @@
 
 use std::path::PathBuf;
 
-use elektrail_offshore::{launch_with_trace, LaunchInputs, LaunchRecord, TraceRow};
+use elektrail_offshore::{launch, launch_with_trace, LaunchInputs, LaunchRecord, TraceRow};
 use serde_json::json;
 
 use super::land::{
-    replay_inputs, result_verdict, scenario_args, summary, write_outputs, RecordOutputs, WindArgs,
+    replay_inputs, replay_run_error, result_verdict, scenario_args, summary, write_outputs,
+    RecordOutputs, WindArgs,
 };
 use super::sea::SeaArgs;
 use super::verdict::{CliError, Verdict};
@@ -75,10 +76,16 @@ pub fn inputs(a: &LaunchArgs) -> Result<(LaunchInputs, u64, Vec<String>), CliErr
 pub fn run(a: &LaunchArgs) -> Result<Verdict, CliError> {
     let paths = a.outputs.paths()?;
     let (inp, seed, warnings) = match &a.inputs {
-        Some(f) => replay_inputs::<LaunchInputs>(f, a.sea.seed, |i| i.sea.as_ref())?,
+        Some(f) => replay_inputs::<LaunchInputs>(f, a.sea.seed, |i| i.sea.as_mut())?,
         None => inputs(a)?,
     };
-    let (r, trace) = launch_with_trace(&inp, seed).map_err(|e| CliError::usage(e.to_string()))?;
+    // the trace (one row per step) only when an output shows it (review 5, F1)
+    let run = if paths.0.is_some() || paths.2.is_some() {
+        launch_with_trace(&inp, seed)
+    } else {
+        launch(&inp, seed).map(|r| (r, Vec::new()))
+    };
+    let (r, trace) = run.map_err(|e| replay_run_error(a.inputs.as_deref(), e))?;
     let ok = r.result == elektrail_offshore::Outcome::Success;
     for line in summary(ok, r.first_failed.as_deref(), &r.margins).lines() {
         say!("{line}");

@@ -28,7 +28,7 @@
 //! ([`RailKinematics::gravity_in_rail_axes`]); an accelerometer on the rail
 //! would read acceleration minus gravity ([`RailKinematics::specific_force`]).
 
-use crate::error::{check, Result};
+use crate::error::{check, in_range, Result};
 use crate::fmath;
 
 /// Where the rail is and which way it points.
@@ -51,11 +51,14 @@ impl RailConfig {
         check("rail_x_m", self.x_m, "finite rail_x_m", true)?;
         check("rail_y_m", self.y_m, "finite rail_y_m", true)?;
         check("rail_z_m", self.z_m, "finite rail_z_m", true)?;
-        check(
+        // one turn either way: beyond, the portable sin/cos's argument
+        // reduction loses the angle (1e300 rad gave |sin| > 1, review 5 F2)
+        in_range(
             "rail_axis_heading_rad",
             self.axis_heading_rad,
-            "finite rail_axis_heading_rad",
-            true,
+            -std::f64::consts::TAU,
+            std::f64::consts::TAU,
+            "-2π <= rail_axis_heading_rad <= 2π",
         )?;
         Ok(())
     }

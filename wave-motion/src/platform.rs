@@ -5,7 +5,7 @@ use std::str::FromStr;
 
 use crate::complex::Complex;
 use crate::deck::{rail_kinematics, RailConfig, RailKinematics, RigidMotion};
-use crate::error::{check, Result};
+use crate::error::{in_range, Result};
 use crate::fmath;
 use crate::rao::{Dof, ParametricMode, ParametricPlatform, ResponseModel};
 use crate::stats::SpectralMoments;
@@ -268,11 +268,12 @@ impl PlatformMotionConfig {
     /// name the field and the allowed range.
     pub fn validate(&self) -> Result<()> {
         self.rail.validate()?;
-        check(
+        in_range(
             "platform_heading_rad",
             self.platform_heading_rad,
-            "finite platform_heading_rad",
-            true,
+            -std::f64::consts::TAU,
+            std::f64::consts::TAU,
+            "-2π <= platform_heading_rad <= 2π",
         )?;
         if let ResponseModel::Parametric(p) = &self.response {
             p.validate()?;

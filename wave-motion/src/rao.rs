@@ -756,10 +756,13 @@ pub fn box_slope_factor(u: f64) -> f64 {
 impl ParametricMode {
     /// Check the parameters; errors name the field.
     pub fn validate(&self) -> Result<()> {
-        positive(
+        // upper bound assumed: beyond any moored platform's mode (slow-drift
+        // surge/sway 100-300 s); at 1e300 s the response is inf/inf = NaN
+        check(
             "natural_period_s",
             self.natural_period_s,
-            "natural_period_s > 0",
+            "0 < natural_period_s <= 1e4 s",
+            self.natural_period_s > 0.0 && self.natural_period_s <= 1e4,
         )?;
         check(
             "damping_ratio",

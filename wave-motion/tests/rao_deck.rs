@@ -530,3 +530,38 @@ fn barge_pitch_sanity_bound() {
     println!("barge significant pitch amplitude {sig_deg:.2} deg");
     assert!(sig_deg > 0.5 && sig_deg < 6.0, "{sig_deg}");
 }
+
+/// Review 5, F2: a parametric mode's natural period of 1e300 s gave a NaN
+/// response (inf/inf) and a heading of ±1e300 rad lost the angle in the
+/// portable sin/cos (the carriage then failed with "step size underflow"):
+/// both are refused by name now, on the constructor path a replay uses.
+#[test]
+fn huge_periods_and_headings_are_refused_by_name() {
+    use wave_motion::{PlatformMotion, PlatformMotionConfig, PlatformPreset, ResponseModel};
+    let base = PlatformMotionConfig::preset(2.0, 8.0, PlatformPreset::BargeParametric, 5).unwrap();
+    let refused = |c: PlatformMotionConfig, field: &str| {
+        let e = c.validate().unwrap_err().to_string();
+        assert!(e.contains(field), "{e}");
+        let e = PlatformMotion::new(c).unwrap_err().to_string();
+        assert!(e.contains(field), "{e}");
+    };
+    let mut c = base.clone();
+    let ResponseModel::Parametric(p) = &mut c.response else {
+        panic!("parametric preset")
+    };
+    p.heave.as_mut().unwrap().natural_period_s = 1e300;
+    refused(c, "natural_period_s");
+    for h in [1e300, -1e300, 7.0] {
+        let mut c = base.clone();
+        c.rail.axis_heading_rad = h;
+        refused(c, "rail_axis_heading_rad");
+        let mut c = base.clone();
+        c.platform_heading_rad = h;
+        refused(c, "platform_heading_rad");
+    }
+    // one turn either way is fine, and so is the preset's own 60 s surge
+    let mut c = base.clone();
+    c.rail.axis_heading_rad = -std::f64::consts::TAU;
+    c.platform_heading_rad = std::f64::consts::TAU;
+    PlatformMotion::new(c).unwrap();
+}
