@@ -124,24 +124,13 @@ impl LaunchInputs {
             true,
             "(0, 100] m",
         )?;
-        if let Some(l) = self.rail_length_m {
-            check("rail_length_m", l, 1.0, 1000.0, false, "[1, 1000] m")?;
-        }
-        if let Some(x) = self.x_br_i {
-            // the carriage model's own bound (it starts at x0 < x_br_i)
-            let x0 = elektrail_model::run::x_start(&self.params);
-            check(
-                "x_br_i",
-                x,
-                x0,
-                1000.0,
-                true,
-                &format!("(x0, 1000] m, x0 = {x0} m the carriage start"),
-            )?;
-        }
-        self.coupling.validate()?;
-        self.coupling
-            .validate_work(self.sea.as_ref().map(|s| s.synthesis.n_components))
+        crate::scenario::check_rail_and_coupling(
+            &self.params,
+            self.rail_length_m,
+            self.x_br_i,
+            &self.coupling,
+            self.sea.as_ref(),
+        )
     }
 }
 

@@ -466,25 +466,42 @@ impl LandingInputs {
             .autopilot
             .validate(&self.approach.aircraft)
             .map_err(|e| OffshoreError::Aircraft(e.to_string()))?;
-        if let Some(l) = self.rail_length_m {
-            check("rail_length_m", l, 1.0, 1000.0, false, "[1, 1000] m")?;
-        }
-        if let Some(x) = self.x_br_i {
-            // the carriage model's own bound (it starts at x0 < x_br_i)
-            let x0 = elektrail_model::run::x_start(&self.params);
-            check(
-                "x_br_i",
-                x,
-                x0,
-                1000.0,
-                true,
-                &format!("(x0, 1000] m, x0 = {x0} m the carriage start"),
-            )?;
-        }
-        self.coupling.validate()?;
-        self.coupling
-            .validate_work(self.sea.as_ref().map(|s| s.synthesis.n_components))
+        check_rail_and_coupling(
+            &self.params,
+            self.rail_length_m,
+            self.x_br_i,
+            &self.coupling,
+            self.sea.as_ref(),
+        )
     }
+}
+
+/// The checks a landing and a take-off share: rail length, the waiting
+/// trolley's position (above the carriage start x0, the carriage model's own
+/// bound) and the coupling with the work it implies.
+pub(crate) fn check_rail_and_coupling(
+    params: &Parameters,
+    rail_length_m: Option<f64>,
+    x_br_i: Option<f64>,
+    coupling: &Coupling,
+    sea: Option<&PlatformMotionConfig>,
+) -> Result<(), OffshoreError> {
+    if let Some(l) = rail_length_m {
+        check("rail_length_m", l, 1.0, 1000.0, false, "[1, 1000] m")?;
+    }
+    if let Some(x) = x_br_i {
+        let x0 = elektrail_model::run::x_start(params);
+        check(
+            "x_br_i",
+            x,
+            x0,
+            1000.0,
+            true,
+            &format!("(x0, 1000] m, x0 = {x0} m the carriage start"),
+        )?;
+    }
+    coupling.validate()?;
+    coupling.validate_work(sea.map(|s| s.synthesis.n_components))
 }
 
 /// The sea configuration's numbers that the landing relies on.
