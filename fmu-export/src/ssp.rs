@@ -125,7 +125,7 @@ pub const SEED: i32 = 11;
 /// the sea as the landing sets it (rail.z + interface height 1 m = 16 m, on
 /// UavApproach and ElektRail), calm air on both, ElektRail's landing mode
 /// (`operation` 3) with the landing's carriage tolerance (`solver.rtol` =
-/// `Coupling::default().rtol` = 1e-6).
+/// `Coupling::default().rtol` = 1e-4).
 pub fn bindings() -> Vec<(&'static str, Vec<(&'static str, Bound)>)> {
     let rail = [("rail.x", 20.0), ("rail.y", 0.0), ("rail.z", 15.0)];
     let wind = [

@@ -17,6 +17,18 @@
 //! (landings timed per scenario), `--only NAME` (scenarios whose name
 //! contains NAME), `--no-error` (skip the deck-sampling comparison; with
 //! `--quick --n 20 --only …` a run small enough for `valgrind --tool=callgrind`).
+//!
+//! `--coupling SPEC` times (and checks) every scenario with that coupling
+//! (`field=value,…` as below) instead of the defaults.
+//!
+//! `--compare A B [--seeds N]` (nothing else is run): the evidence for a
+//! numerical setting, two `Coupling`s given as `field=value,…` on top of
+//! the defaults (`default` for none; fields `rtol`, `deck_node_s`, `dt_s`,
+//! `dt_window_s`, `dt_rail_s`, `dt_approach_s`), over seeds 0…N−1 (default
+//! 500) of four scenarios (the three above and barge Hs 4 m Tp 8 s):
+//! successes of A and B, per-seed result flips (result or first failed
+//! criterion differ) and, over the seeds without a flip, max |Δ| of every
+//! record quantity (capture quantities, margins, times, peaks, stop, works).
 
 use std::time::{Duration, Instant};
 
@@ -97,6 +109,12 @@ fn timing(name: &str, inp: &LandingInputs, n: u64) {
 
 /// Capture quantities (or the best instant's), margins and the stop.
 fn quantities(r: &LandingRecord) -> Vec<(String, f64)> {
+    quantities_with(r, false)
+}
+
+/// [`quantities`], with `all`: also every other number of the record
+/// (times, peaks, works, hold-down; `None` as NaN).
+fn quantities_with(r: &LandingRecord, all: bool) -> Vec<(String, f64)> {
     let rel = r.at_capture.unwrap_or(r.best_in_window);
     let mut q = vec![
         ("dx_m".to_string(), rel.dx_m),
@@ -112,7 +130,118 @@ fn quantities(r: &LandingRecord) -> Vec<(String, f64)> {
     for (k, v) in &r.margins {
         q.push((format!("margin.{k}"), *v));
     }
+    if all {
+        let o = |v: Option<f64>| v.unwrap_or(f64::NAN);
+        q.extend([
+            ("capture_time_s".to_string(), o(r.capture_time_s)),
+            ("window_start_s".into(), o(r.window_start_s)),
+            ("window_s".into(), r.window_s),
+            ("release_time_s".into(), o(r.release_time_s)),
+            ("v_sync_m_s".into(), r.v_sync_m_s),
+            ("peak_uav_accel_m_s2".into(), r.peak_uav_accel_m_s2),
+            (
+                "peak_carriage_accel_m_s2".into(),
+                r.peak_carriage_accel_m_s2,
+            ),
+            ("peak_cord_strain".into(), r.peak_cord_strain),
+            ("hold_down_n".into(), r.hold_down_n),
+            ("wave_off_clearance_m".into(), o(r.wave_off_clearance_m)),
+            ("blls_acc_work_j".into(), r.blls_acc_work_j),
+            ("stroke_work_total_j".into(), r.stroke_work_total_j),
+            ("blls_dec_work_j".into(), r.blls_dec_work_j),
+            ("tether_force_x_n".into(), r.tether_force_x_n),
+        ]);
+    }
     q
+}
+
+/// `field=value,…` on top of the default coupling (`default`: none).
+fn coupling_spec(spec: &str) -> elektrail_offshore::Coupling {
+    let mut c = elektrail_offshore::Coupling::default();
+    for kv in spec.split(',').filter(|s| !s.is_empty() && *s != "default") {
+        let (k, v) = kv
+            .split_once('=')
+            .unwrap_or_else(|| panic!("coupling spec {kv}: field=value"));
+        let v: f64 = v
+            .parse()
+            .unwrap_or_else(|_| panic!("coupling spec {kv}: not a number"));
+        match k {
+            "rtol" => c.rtol = v,
+            "deck_node_s" => c.deck_node_s = v,
+            "dt_s" => c.dt_s = v,
+            "dt_window_s" => c.dt_window_s = v,
+            "dt_rail_s" => c.dt_rail_s = v,
+            "dt_approach_s" => c.dt_approach_s = v,
+            _ => panic!("coupling spec: unknown field {k}"),
+        }
+    }
+    c
+}
+
+/// `--compare A B`: successes, flips and max |Δ| of every record quantity.
+fn compare(a: &str, b: &str, seeds: u64, only: &str) {
+    let (ca, cb) = (coupling_spec(a), coupling_spec(b));
+    println!("compare A = {a} vs B = {b}, seeds 0..{seeds}");
+    let mut sc = scenarios();
+    sc.push((
+        "barge_hs4_tp8",
+        LandingInputs {
+            sea: Some(sea(4.0, PlatformPreset::Barge)),
+            ..LandingInputs::default()
+        },
+    ));
+    for (name, inp) in sc.iter().filter(|s| s.0.contains(only)) {
+        let (mut ia, mut ib) = (inp.clone(), inp.clone());
+        ia.coupling = ca;
+        ib.coupling = cb;
+        let (mut sa, mut sb, mut flips, mut flip_seeds) = (0, 0, 0, Vec::new());
+        let mut max: Vec<(String, f64, u64)> = Vec::new();
+        for s in 0..seeds {
+            let ra = land(&ia, s).unwrap();
+            let rb = land(&ib, s).unwrap();
+            let ok = |r: &LandingRecord| r.result == elektrail_offshore::Outcome::Success;
+            sa += ok(&ra) as u32;
+            sb += ok(&rb) as u32;
+            if ra.result != rb.result || ra.first_failed != rb.first_failed {
+                flips += 1;
+                if flip_seeds.len() < 8 {
+                    flip_seeds.push(format!(
+                        "{s} ({} -> {})",
+                        ra.first_failed.as_deref().unwrap_or("success"),
+                        rb.first_failed.as_deref().unwrap_or("success")
+                    ));
+                }
+                continue;
+            }
+            let (qa, qb) = (quantities_with(&ra, true), quantities_with(&rb, true));
+            for ((k, x), (_, y)) in qa.into_iter().zip(qb) {
+                // equal (−∞ margins, both None) → 0; one None → ∞
+                let d = if x == y || (x.is_nan() && y.is_nan()) {
+                    0.0
+                } else if x.is_nan() || y.is_nan() {
+                    f64::INFINITY
+                } else {
+                    (x - y).abs()
+                };
+                match max.iter_mut().find(|e| e.0 == k) {
+                    Some(e) if d > e.1 => (e.1, e.2) = (d, s),
+                    Some(_) => {}
+                    None => max.push((k, d, s)),
+                }
+            }
+        }
+        println!(
+            "  {name}: successes A {sa}, B {sb} of {seeds}; flips {flips} {}",
+            flip_seeds.join(", ")
+        );
+        for chunk in max.chunks(4) {
+            let line: Vec<String> = chunk
+                .iter()
+                .map(|(k, d, s)| format!("{k} {d:.2e} (seed {s})"))
+                .collect();
+            println!("    max |Δ| {}", line.join(", "));
+        }
+    }
 }
 
 fn deck_error(name: &str, inp: &LandingInputs) {
@@ -153,9 +282,22 @@ fn main() {
     };
     let n = value("--n").and_then(|v| v.parse().ok()).unwrap_or(N_TIME);
     let only = value("--only").unwrap_or_default();
+    if let Some(i) = args.iter().position(|a| a == "--compare") {
+        let (a, b) = (&args[i + 1], &args[i + 2]);
+        let seeds = value("--seeds").and_then(|v| v.parse().ok()).unwrap_or(500);
+        compare(a, b, seeds, &only);
+        return;
+    }
+    let spec = value("--coupling");
     let sc: Vec<_> = scenarios()
         .into_iter()
         .filter(|s| s.0.contains(only.as_str()))
+        .map(|(name, mut inp)| {
+            if let Some(spec) = &spec {
+                inp.coupling = coupling_spec(spec);
+            }
+            (name, inp)
+        })
         .collect();
     println!(
         "landing bench: one whole landing (200 m final approach, defaults of \

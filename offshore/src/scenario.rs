@@ -74,7 +74,12 @@ pub struct Coupling {
     /// Carriage coupling step outside the window [s] (deck and wind held at
     /// the interval's midpoint).
     pub dt_rail_s: f64,
-    /// Relative tolerance of the carriage integrator.
+    /// Relative (and absolute) tolerance of the carriage integrator.
+    /// Default 1e-4 (assumed, from a convergence study against rtol 1e-10:
+    /// 2000 seeds each of barge Hs 2 m and 4 m, semisub Hs 2 m with 8 m/s
+    /// headwind and Dryden, calm: no per-seed result change, |Δ stop_x_m|
+    /// ≤ 1.1e-5 m, every margin within 4.3e-5; docs/offshore-landing.md,
+    /// "Speed").
     pub rtol: f64,
     /// Spacing of the deck-motion synthesis nodes [s].
     pub deck_node_s: f64,
@@ -89,7 +94,7 @@ impl Default for Coupling {
             dt_s: 0.02,
             dt_window_s: 0.005,
             dt_rail_s: 0.05,
-            rtol: 1e-6,
+            rtol: 1e-4,
             deck_node_s: 0.2,
             t_max_s: 120.0,
         }

@@ -283,7 +283,8 @@ pub struct LandingMode {
 impl LandingMode {
     /// The landing inputs of the controller: the landing's defaults with the
     /// FMU's paper parameters and solver tolerance (`solver.rtol` = the
-    /// landing's `coupling.rtol`; set 1e-6 to match `elektrail land`).
+    /// landing's `coupling.rtol`; set 1e-4, `Coupling::default().rtol`, to match
+    /// `elektrail land`).
     pub fn landing_inputs(
         params: &elektrail_model::Parameters,
         x_br_i: Option<f64>,
