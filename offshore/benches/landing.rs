@@ -21,6 +21,11 @@
 //! `--coupling SPEC` times (and checks) every scenario with that coupling
 //! (`field=value,…` as below) instead of the defaults.
 //!
+//! `--dump N` prints the records and time series (JSON) of seeds 0…N−1 of
+//! the four scenarios below and of two take-offs (fixed ground; barge Hs
+//! 2 m): `md5sum` of the output before and after a change shows whether the
+//! change is bit-identical.
+//!
 //! `--compare A B [--seeds N]` (nothing else is run): the evidence for a
 //! numerical setting, two `Coupling`s given as `field=value,…` on top of
 //! the defaults (`default` for none; fields `rtol`, `deck_node_s`, `dt_s`,
@@ -178,6 +183,39 @@ fn coupling_spec(spec: &str) -> elektrail_offshore::Coupling {
     c
 }
 
+/// `--dump N`: records and traces as JSON lines.
+fn dump(n: u64) {
+    let mut sc = scenarios();
+    sc.push((
+        "barge_hs4_tp8",
+        LandingInputs {
+            sea: Some(sea(4.0, PlatformPreset::Barge)),
+            ..LandingInputs::default()
+        },
+    ));
+    for (name, inp) in &sc {
+        for s in 0..n {
+            let (r, t) = elektrail_offshore::land_with_trace(inp, s).unwrap();
+            println!("{name} {s} {}", serde_json::to_string(&r).unwrap());
+            println!("{name} {s} {}", serde_json::to_string(&t).unwrap());
+        }
+    }
+    let launches = [
+        elektrail_offshore::LaunchInputs::default(),
+        elektrail_offshore::LaunchInputs {
+            sea: Some(sea(2.0, PlatformPreset::Barge)),
+            ..elektrail_offshore::LaunchInputs::default()
+        },
+    ];
+    for (k, inp) in launches.iter().enumerate() {
+        for s in 0..n.min(5) {
+            let (r, t) = elektrail_offshore::launch_with_trace(inp, s).unwrap();
+            println!("launch{k} {s} {}", serde_json::to_string(&r).unwrap());
+            println!("launch{k} {s} {}", serde_json::to_string(&t).unwrap());
+        }
+    }
+}
+
 /// `--compare A B`: successes, flips and max |Δ| of every record quantity.
 fn compare(a: &str, b: &str, seeds: u64, only: &str) {
     let (ca, cb) = (coupling_spec(a), coupling_spec(b));
@@ -282,6 +320,10 @@ fn main() {
     };
     let n = value("--n").and_then(|v| v.parse().ok()).unwrap_or(N_TIME);
     let only = value("--only").unwrap_or_default();
+    if let Some(n) = value("--dump").and_then(|v| v.parse::<u64>().ok()) {
+        dump(n);
+        return;
+    }
     if let Some(i) = args.iter().position(|a| a == "--compare") {
         let (a, b) = (&args[i + 1], &args[i + 2]);
         let seeds = value("--seeds").and_then(|v| v.parse().ok()).unwrap_or(500);

@@ -3,7 +3,8 @@
 //! The platform's rigid-body motion is synthesised sparsely (every
 //! [`DeckSampler::node_s`], default 0.2 s = `Coupling::deck_node_s`; the
 //! successive nodes by the phasor recurrence of
-//! `wave_motion::PlatformMotion::series`, no sin/cos per node) and
+//! `wave_motion::PlatformMotion::rigid_series`, no sin/cos per node, only
+//! the six DOFs' outputs: no wave elevation, no reference-rail kinematics) and
 //! interpolated in between with
 //! quintic Hermite polynomials that match displacement, velocity and
 //! acceleration at both nodes (the synthesis gives all three exactly), so the
@@ -19,7 +20,7 @@
 //! interface point; x along the mean rail axis, y left, z up).
 
 use wave_motion::{
-    rail_kinematics, MotionSeries, PlatformMotion, RailConfig, RailKinematics, RigidMotion,
+    rail_kinematics, PlatformMotion, RailConfig, RailKinematics, RigidMotion, RigidSeries,
 };
 
 /// Quintic Hermite basis and its first two derivatives at s ∈ [0, 1]:
@@ -69,7 +70,7 @@ pub struct DeckSampler {
     /// synthesised on first use.
     nodes: Vec<RigidMotion>,
     /// The recurrence that gives the next node (from node k0 on).
-    series: Option<MotionSeries>,
+    series: Option<RigidSeries>,
     k0: Option<usize>,
     t_first: f64,
     /// Full-rate evaluation (every call synthesises): the reference for the
@@ -128,13 +129,13 @@ impl DeckSampler {
             self.series = self
                 .motion
                 .as_ref()
-                .and_then(|m| m.series(t0, self.node_s).ok());
+                .and_then(|m| m.rigid_series(t0, self.node_s).ok());
         }
         while self.nodes.len() <= k - k0 {
             let m = match self.series.as_mut() {
                 Some(s) => {
                     self.n_synthesised += 1;
-                    s.next_sample().motion
+                    s.next_motion()
                 }
                 None => self.synth(k0 + self.nodes.len()),
             };

@@ -56,7 +56,7 @@ pub use error::{Result, WaveError};
 pub use hydro::{HydroDb, Mat6, RaoGridOptions};
 pub use platform::{
     response_moments, DeckKinematics, MotionSeries, PlatformMotion, PlatformMotionConfig,
-    PlatformPreset,
+    PlatformPreset, RigidSeries,
 };
 pub use rao::{
     box_heave_factor, box_slope_factor, Dof, ParametricMode, ParametricPlatform, RaoSet, RaoTable,

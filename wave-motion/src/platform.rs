@@ -459,13 +459,46 @@ impl PlatformMotion {
     /// of [`for_each_sample`](Self::for_each_sample) (no sin/cos per sample
     /// after the first; re-anchored every `anchor_interval` samples). dt [s] > 0.
     pub fn series(&self, t0: f64, dt: f64) -> Result<MotionSeries> {
+        let (synth, present) = self.synth(t0, dt, true)?;
+        Ok(MotionSeries {
+            buf: vec![0.0; synth.n_outputs()],
+            synth,
+            present,
+            rail: self.rail,
+        })
+    }
+
+    /// The rigid motions alone at t0, t0 + dt, … (dt [s] > 0): the
+    /// displacement, velocity and acceleration of [`series`](Self::series)
+    /// bit for bit, without the wave elevation's output and the reference
+    /// rail's kinematics (for a caller that evaluates the rail elsewhere,
+    /// e.g. where the carriage is).
+    pub fn rigid_series(&self, t0: f64, dt: f64) -> Result<RigidSeries> {
+        let (synth, present) = self.synth(t0, dt, false)?;
+        Ok(RigidSeries {
+            buf: vec![0.0; synth.n_outputs()],
+            synth,
+            present,
+        })
+    }
+
+    /// The phasor evaluator of the responding DOFs' displacement, velocity
+    /// and acceleration (outputs 3k, 3k + 1, 3k + 2 of DOF `present[k]`),
+    /// after the elevation (output 0) when `eta`. Each output is its own
+    /// dot product, so leaving the elevation out changes no other output.
+    fn synth(&self, t0: f64, dt: f64, eta: bool) -> Result<(PhasorSynth, Vec<usize>)> {
         let comps = self.field.components();
         let omega: Vec<f64> = comps.iter().map(|c| c.omega).collect();
         let phase: Vec<f64> = comps.iter().map(|c| c.phase).collect();
-        let mut outputs: Vec<Vec<Complex>> = vec![comps
-            .iter()
-            .map(|c| Complex::new(c.amplitude, 0.0))
-            .collect()];
+        let mut outputs: Vec<Vec<Complex>> = Vec::with_capacity(19);
+        if eta {
+            outputs.push(
+                comps
+                    .iter()
+                    .map(|c| Complex::new(c.amplitude, 0.0))
+                    .collect(),
+            );
+        }
         let mut present = Vec::new();
         for dof in Dof::ALL {
             let cf = &self.coef[dof.index()];
@@ -488,12 +521,7 @@ impl PlatformMotion {
             );
         }
         let synth = PhasorSynth::new(&omega, &phase, &outputs, t0, dt, self.anchor_interval)?;
-        Ok(MotionSeries {
-            buf: vec![0.0; outputs.len()],
-            synth,
-            present,
-            rail: self.rail,
-        })
+        Ok((synth, present))
     }
 
     /// `n` samples from t0 with step dt (see [`for_each_sample`](Self::for_each_sample)).
@@ -536,19 +564,45 @@ impl MotionSeries {
     pub fn next_sample(&mut self) -> DeckKinematics {
         let t = self.synth.time();
         self.synth.next_into(&mut self.buf);
-        let buf = &self.buf;
-        let mut m = RigidMotion::default();
-        for (k, &d) in self.present.iter().enumerate() {
-            m.disp[d] = buf[1 + 3 * k];
-            m.vel[d] = buf[2 + 3 * k];
-            m.acc[d] = buf[3 + 3 * k];
-        }
+        let m = unpack(&self.present, &self.buf[1..]);
         DeckKinematics {
             t,
-            eta: buf[0],
+            eta: self.buf[0],
             motion: m,
             rail: rail_kinematics(&self.rail, &m),
         }
+    }
+}
+
+/// DOF `present[k]`'s displacement, velocity, acceleration at `buf[3k..3k + 3]`.
+fn unpack(present: &[usize], buf: &[f64]) -> RigidMotion {
+    let mut m = RigidMotion::default();
+    for (k, &d) in present.iter().enumerate() {
+        m.disp[d] = buf[3 * k];
+        m.vel[d] = buf[3 * k + 1];
+        m.acc[d] = buf[3 * k + 2];
+    }
+    m
+}
+
+/// Successive rigid motions at t0, t0 + dt, … ([`PlatformMotion::rigid_series`]).
+#[derive(Debug, Clone)]
+pub struct RigidSeries {
+    synth: PhasorSynth,
+    present: Vec<usize>,
+    buf: Vec<f64>,
+}
+
+impl RigidSeries {
+    /// Time [s] of the next sample.
+    pub fn time(&self) -> f64 {
+        self.synth.time()
+    }
+
+    /// The next rigid motion (and advance one step).
+    pub fn next_motion(&mut self) -> RigidMotion {
+        self.synth.next_into(&mut self.buf);
+        unpack(&self.present, &self.buf)
     }
 }
 

@@ -238,6 +238,35 @@ const GOLDEN: [u64; 3] = [
     4538594197061828960,
 ];
 
+/// The rigid-motion series (no elevation, no rail) is the full series'
+/// motion bit for bit, across re-anchoring, for a sea that moves all DOFs.
+#[test]
+fn rigid_series_is_the_series_motion_bit_for_bit() {
+    let mut cfg = PlatformMotionConfig::preset(3.0, 8.0, PlatformPreset::SemiSub, 5).unwrap();
+    cfg.sea.mean_direction_rad = 0.7;
+    cfg.synthesis.anchor_interval = 7;
+    let m = PlatformMotion::new(cfg).unwrap();
+    let (mut full, mut rigid) = (
+        m.series(12.5, 0.2).unwrap(),
+        m.rigid_series(12.5, 0.2).unwrap(),
+    );
+    let mut moved = [false; 6];
+    for _ in 0..50 {
+        assert_eq!(full.time().to_bits(), rigid.time().to_bits());
+        let (a, b) = (full.next_sample().motion, rigid.next_motion());
+        for i in 0..6 {
+            assert_eq!(a.disp[i].to_bits(), b.disp[i].to_bits());
+            assert_eq!(a.vel[i].to_bits(), b.vel[i].to_bits());
+            assert_eq!(a.acc[i].to_bits(), b.acc[i].to_bits());
+            moved[i] |= a.disp[i] != 0.0;
+        }
+    }
+    assert!(
+        moved[..5].iter().all(|&x| x),
+        "surge … pitch respond: {moved:?}"
+    );
+}
+
 #[test]
 fn recurrence_matches_direct_evaluation() {
     let mut cfg = PlatformMotionConfig::preset(4.0, 9.0, PlatformPreset::Barge, 3).unwrap();
