@@ -254,11 +254,11 @@ fn rigid_series_is_the_series_motion_bit_for_bit() {
     for _ in 0..50 {
         assert_eq!(full.time().to_bits(), rigid.time().to_bits());
         let (a, b) = (full.next_sample().motion, rigid.next_motion());
-        for i in 0..6 {
+        for (i, m) in moved.iter_mut().enumerate() {
             assert_eq!(a.disp[i].to_bits(), b.disp[i].to_bits());
             assert_eq!(a.vel[i].to_bits(), b.vel[i].to_bits());
             assert_eq!(a.acc[i].to_bits(), b.acc[i].to_bits());
-            moved[i] |= a.disp[i] != 0.0;
+            *m |= a.disp[i] != 0.0;
         }
     }
     assert!(
