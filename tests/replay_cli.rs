@@ -646,3 +646,82 @@ fn review5_replay_findings() {
         "{e}"
     );
 }
+
+/// Review 5 F6: a record is read without a JSON tree of the whole file, so
+/// memory stays of the order of the file. A 64 MiB record whose inputs are
+/// `{}` and whose other top-level fields are junk (an array of 3·10⁷ zeros,
+/// 10⁶ junk keys) replays under a 300 MB address-space limit; read through
+/// a `serde_json::Value` it peaked at 1.12 GB RSS and aborted under the
+/// limit. The same junk as a bare inputs object is refused by name.
+/// MALLOC_ARENA_MAX=1 as in waves_cli's memory test (extra arenas reserve
+/// address space, not memory).
+#[test]
+fn junk_top_level_fields_cost_no_more_than_the_file() {
+    let limit_kb = 300_000;
+    let cap = 64usize << 20;
+    let under_limit = |args: &[&str], path: &Path| {
+        Command::new("sh")
+            .env("MALLOC_ARENA_MAX", "1")
+            .arg("-c")
+            .arg(format!(
+                "ulimit -v {limit_kb} && exec {} {} {}",
+                env!("CARGO_BIN_EXE_elektrail"),
+                args.join(" "),
+                path.display()
+            ))
+            .output()
+            .unwrap()
+    };
+    let write = |name: &str, head: &str, item: &dyn Fn(usize) -> String, tail: &str| {
+        let mut s = String::with_capacity(cap);
+        s.push_str(head);
+        let mut k = 0;
+        while s.len() + 40 + tail.len() < cap {
+            s.push_str(&item(k));
+            k += 1;
+        }
+        s.push_str(tail);
+        let p = tmp(name);
+        std::fs::write(&p, &s).unwrap();
+        p
+    };
+    // an array of zeros
+    let arr = write(
+        "junk_array.json",
+        r#"{"seed": 1, "inputs": {}, "junk": [0"#,
+        &|_| ",0".to_string(),
+        "]}",
+    );
+    // many junk keys
+    let keys = write(
+        "junk_keys.json",
+        r#"{"seed": 1, "inputs": {}"#,
+        &|k| format!(r#","j{k}":0"#),
+        "}",
+    );
+    for p in [&arr, &keys] {
+        let o = under_limit(&["land", "--inputs"], p);
+        assert!(
+            matches!(o.status.code(), Some(0 | 1)),
+            "{}: {:?} {}",
+            p.display(),
+            o.status,
+            String::from_utf8_lossy(&o.stderr)
+        );
+        assert!(String::from_utf8_lossy(&o.stdout).starts_with("result: success"));
+    }
+    // the same junk as a bare inputs object: an unknown field, named
+    let bare = write(
+        "junk_bare.json",
+        r#"{"junk": [0"#,
+        &|_| ",0".to_string(),
+        "]}",
+    );
+    let o = under_limit(&["land", "--seed", "1", "--inputs"], &bare);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(e.contains("unknown field `junk`"), "{e}");
+    for p in [arr, keys, bare] {
+        std::fs::remove_file(p).unwrap();
+    }
+}

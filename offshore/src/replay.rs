@@ -18,7 +18,7 @@
 //! every f64 reads back bit for bit and a replay writes the same bytes.
 //! No I/O here: the caller reads the file.
 
-use serde::de::DeserializeOwned;
+use serde::de::{self, DeserializeOwned};
 use serde_json::Value;
 
 use crate::error::OffshoreError;
@@ -93,23 +93,40 @@ pub fn launch_from_json(text: &str) -> Result<Replay<LaunchInputs>, ReplayError>
 }
 
 /// [`landing_from_json`] / [`launch_from_json`] for either operation.
+///
+/// Memory stays of the order of the text and the inputs read (review 5,
+/// F6): the text is read twice without building a JSON tree. The first
+/// pass keeps only which top-level fields there are (and the small `seed`
+/// and `operation`), skipping every other value unparsed into memory; the
+/// second deserialises `inputs` (or the bare object) straight into the
+/// inputs type, field paths tracked by `serde_path_to_error`.
 pub fn from_json<I: ReplayInputs>(text: &str) -> Result<Replay<I>, ReplayError> {
-    let v: Value =
-        serde_json::from_str(text).map_err(|e| err("", format!("not valid JSON: {e}")))?;
-    let Value::Object(mut obj) = v else {
-        return Err(err(
-            "",
-            format!(
-                "expected a JSON object: a {} record (with `seed` and `inputs`) or its inputs",
-                I::KIND
-            ),
-        ));
+    let top = {
+        let mut de = serde_json::Deserializer::from_str(text);
+        let top = de::DeserializeSeed::deserialize(
+            TopSeed {
+                marker: I::MARKER,
+                other: I::OTHER.0,
+            },
+            &mut de,
+        )
+        .and_then(|t| de.end().map(|()| t));
+        match top {
+            Ok(t) => t,
+            Err(e) if e.classify() == serde_json::error::Category::Data => {
+                return Err(err(
+                    "",
+                    format!(
+                    "expected a JSON object: a {} record (with `seed` and `inputs`) or its inputs",
+                    I::KIND
+                ),
+                ))
+            }
+            Err(e) => return Err(err("", format!("not valid JSON: {e}"))),
+        }
     };
-    let other_op = obj
-        .get("operation")
-        .and_then(Value::as_str)
-        .is_some_and(|o| o != I::OPERATION);
-    if other_op || obj.contains_key(I::OTHER.0) {
+    let other_op = top.operation.as_deref().is_some_and(|o| o != I::OPERATION);
+    if other_op || top.other {
         return Err(err(
             "",
             format!(
@@ -119,38 +136,59 @@ pub fn from_json<I: ReplayInputs>(text: &str) -> Result<Replay<I>, ReplayError> 
             ),
         ));
     }
-    if obj.contains_key("command") && obj.contains_key("record") {
+    if top.command && top.record {
         return Err(err(
             "",
             "this is a `--json` summary, which leaves the inputs out: replay the file written by `--record FILE`",
         ));
     }
-    let (prefix, seed, body) = match obj.remove("inputs") {
-        Some(inputs) => {
-            let seed = match obj.get("seed") {
-                None | Some(Value::Null) => None,
-                Some(s) => Some(s.as_u64().ok_or_else(|| {
-                    err("seed", format!("{s} is not an integer in [0, 2^64 − 1]"))
-                })?),
-            };
-            ("inputs", seed, inputs)
-        }
-        None if obj.contains_key(I::MARKER) || obj.contains_key("seeds") => {
-            return Err(err(
-                "inputs",
-                format!("missing: this {} record has no inputs to replay", I::KIND),
-            ))
-        }
-        None => ("", None, Value::Object(obj)),
+    let (prefix, seed) = if top.inputs {
+        let seed = match top.seed {
+            None | Some(Scalar::Null) => None,
+            Some(Scalar::U64(s)) => Some(s),
+            Some(other) => {
+                return Err(err(
+                    "seed",
+                    format!("{} is not an integer in [0, 2^64 − 1]", other.shown()),
+                ))
+            }
+        };
+        ("inputs", seed)
+    } else if top.marker || top.seeds {
+        return Err(err(
+            "inputs",
+            format!("missing: this {} record has no inputs to replay", I::KIND),
+        ));
+    } else {
+        ("", None)
     };
-    let inputs: I = serde_path_to_error::deserialize(body).map_err(|e| {
-        let p = e.path().to_string();
+    let mut path = None;
+    let mut de = serde_json::Deserializer::from_str(text);
+    let read = if top.inputs {
+        de::DeserializeSeed::deserialize(
+            InputsField::<I> {
+                path: &mut path,
+                _i: std::marker::PhantomData,
+            },
+            &mut de,
+        )
+    } else {
+        de::DeserializeSeed::deserialize(
+            Tracked::<I> {
+                path: &mut path,
+                _i: std::marker::PhantomData,
+            },
+            &mut de,
+        )
+    };
+    let inputs: I = read.map_err(|e| {
+        let p = path.map(|p| p.to_string()).unwrap_or_else(|| ".".into());
         let path = match (prefix, p.as_str()) {
             (a, ".") => a.to_string(),
             ("", b) => b.to_string(),
             (a, b) => format!("{a}.{b}"),
         };
-        err(path, e.into_inner().to_string())
+        err(path, e.to_string())
     })?;
     inputs.check().map_err(|e| match e {
         OffshoreError::Input {
@@ -168,6 +206,249 @@ pub fn from_json<I: ReplayInputs>(text: &str) -> Result<Replay<I>, ReplayError> 
         other => err(prefix, other.to_string()),
     })?;
     Ok(Replay { inputs, seed })
+}
+
+/// What the first pass keeps of the top-level object.
+#[derive(Default)]
+struct Top {
+    inputs: bool,
+    seed: Option<Scalar>,
+    operation: Option<String>,
+    /// The other operation's marker field.
+    other: bool,
+    /// This operation's marker field.
+    marker: bool,
+    seeds: bool,
+    command: bool,
+    record: bool,
+}
+
+/// A top-level value kept small: a number, string, null or bool (arrays and
+/// objects are skipped, only named).
+enum Scalar {
+    Null,
+    U64(u64),
+    Str(String),
+    /// How another value is shown in a message.
+    Shown(String),
+}
+
+impl Scalar {
+    /// The value as a message shows it (long strings cut).
+    fn shown(&self) -> String {
+        let s = match self {
+            Scalar::Null => "null".to_string(),
+            Scalar::U64(u) => u.to_string(),
+            Scalar::Str(s) => Value::String(s.clone()).to_string(),
+            Scalar::Shown(s) => s.clone(),
+        };
+        if s.chars().count() > 40 {
+            format!("{}…", s.chars().take(40).collect::<String>())
+        } else {
+            s
+        }
+    }
+}
+
+impl<'de> de::Deserialize<'de> for Scalar {
+    fn deserialize<D: de::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> de::Visitor<'de> for V {
+            type Value = Scalar;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("any JSON value")
+            }
+            fn visit_unit<E>(self) -> Result<Scalar, E> {
+                Ok(Scalar::Null)
+            }
+            fn visit_none<E>(self) -> Result<Scalar, E> {
+                Ok(Scalar::Null)
+            }
+            fn visit_bool<E>(self, b: bool) -> Result<Scalar, E> {
+                Ok(Scalar::Shown(b.to_string()))
+            }
+            fn visit_u64<E>(self, u: u64) -> Result<Scalar, E> {
+                Ok(Scalar::U64(u))
+            }
+            fn visit_i64<E>(self, i: i64) -> Result<Scalar, E> {
+                Ok(Scalar::Shown(i.to_string()))
+            }
+            fn visit_f64<E>(self, x: f64) -> Result<Scalar, E> {
+                Ok(Scalar::Shown(Value::from(x).to_string()))
+            }
+            fn visit_str<E>(self, s: &str) -> Result<Scalar, E> {
+                Ok(Scalar::Str(s.to_string()))
+            }
+            fn visit_seq<A: de::SeqAccess<'de>>(self, mut a: A) -> Result<Scalar, A::Error> {
+                while a.next_element::<de::IgnoredAny>()?.is_some() {}
+                Ok(Scalar::Shown("an array".into()))
+            }
+            fn visit_map<A: de::MapAccess<'de>>(self, mut a: A) -> Result<Scalar, A::Error> {
+                while a.next_entry::<de::IgnoredAny, de::IgnoredAny>()?.is_some() {}
+                Ok(Scalar::Shown("an object".into()))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// A top-level key the first pass looks for (anything else: `Skip`).
+enum Key {
+    Inputs,
+    Seed,
+    Operation,
+    Other,
+    Marker,
+    Seeds,
+    Command,
+    Record,
+    Skip,
+}
+
+/// Reads a key without keeping it.
+struct KeySeed {
+    marker: &'static str,
+    other: &'static str,
+}
+
+impl<'de> de::DeserializeSeed<'de> for KeySeed {
+    type Value = Key;
+    fn deserialize<D: de::Deserializer<'de>>(self, d: D) -> Result<Key, D::Error> {
+        d.deserialize_str(self)
+    }
+}
+
+impl<'de> de::Visitor<'de> for KeySeed {
+    type Value = Key;
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("a field name")
+    }
+    fn visit_str<E>(self, k: &str) -> Result<Key, E> {
+        Ok(match k {
+            "inputs" => Key::Inputs,
+            "seed" => Key::Seed,
+            "operation" => Key::Operation,
+            "seeds" => Key::Seeds,
+            "command" => Key::Command,
+            "record" => Key::Record,
+            k if k == self.other => Key::Other,
+            k if k == self.marker => Key::Marker,
+            _ => Key::Skip,
+        })
+    }
+}
+
+/// The first pass: which top-level fields there are.
+struct TopSeed {
+    marker: &'static str,
+    other: &'static str,
+}
+
+impl<'de> de::DeserializeSeed<'de> for TopSeed {
+    type Value = Top;
+    fn deserialize<D: de::Deserializer<'de>>(self, d: D) -> Result<Top, D::Error> {
+        d.deserialize_map(self)
+    }
+}
+
+impl<'de> de::Visitor<'de> for TopSeed {
+    type Value = Top;
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("a JSON object")
+    }
+    fn visit_map<A: de::MapAccess<'de>>(self, mut m: A) -> Result<Top, A::Error> {
+        let mut t = Top::default();
+        while let Some(k) = m.next_key_seed(KeySeed {
+            marker: self.marker,
+            other: self.other,
+        })? {
+            // the last of repeated keys counts (as a JSON object read whole)
+            match k {
+                Key::Seed => t.seed = Some(m.next_value()?),
+                Key::Operation => {
+                    t.operation = match m.next_value()? {
+                        Scalar::Str(s) => Some(s),
+                        _ => None,
+                    }
+                }
+                k => {
+                    m.next_value::<de::IgnoredAny>()?;
+                    match k {
+                        Key::Inputs => t.inputs = true,
+                        Key::Other => t.other = true,
+                        Key::Marker => t.marker = true,
+                        Key::Seeds => t.seeds = true,
+                        Key::Command => t.command = true,
+                        Key::Record => t.record = true,
+                        _ => {}
+                    }
+                }
+            }
+        }
+        Ok(t)
+    }
+}
+
+/// The inputs deserialised with their field path tracked (kept in `path`
+/// on an error).
+struct Tracked<'p, I> {
+    path: &'p mut Option<serde_path_to_error::Path>,
+    _i: std::marker::PhantomData<I>,
+}
+
+impl<'de, I: DeserializeOwned> de::DeserializeSeed<'de> for Tracked<'_, I> {
+    type Value = I;
+    fn deserialize<D: de::Deserializer<'de>>(self, d: D) -> Result<I, D::Error> {
+        let mut track = serde_path_to_error::Track::new();
+        match I::deserialize(serde_path_to_error::Deserializer::new(d, &mut track)) {
+            Ok(i) => Ok(i),
+            Err(e) => {
+                *self.path = Some(track.path());
+                Err(e)
+            }
+        }
+    }
+}
+
+/// The second pass over a record: its `inputs` field (the last one, if
+/// repeated), every other value skipped.
+struct InputsField<'p, I> {
+    path: &'p mut Option<serde_path_to_error::Path>,
+    _i: std::marker::PhantomData<I>,
+}
+
+impl<'de, I: DeserializeOwned> de::DeserializeSeed<'de> for InputsField<'_, I> {
+    type Value = I;
+    fn deserialize<D: de::Deserializer<'de>>(self, d: D) -> Result<I, D::Error> {
+        d.deserialize_map(self)
+    }
+}
+
+impl<'de, I: DeserializeOwned> de::Visitor<'de> for InputsField<'_, I> {
+    type Value = I;
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("a JSON object")
+    }
+    fn visit_map<A: de::MapAccess<'de>>(self, mut m: A) -> Result<I, A::Error> {
+        let mut inputs = None;
+        while let Some(k) = m.next_key_seed(KeySeed {
+            marker: "",
+            other: "",
+        })? {
+            match k {
+                Key::Inputs => {
+                    inputs = Some(m.next_value_seed(Tracked::<I> {
+                        path: &mut *self.path,
+                        _i: std::marker::PhantomData,
+                    })?)
+                }
+                _ => {
+                    m.next_value::<de::IgnoredAny>()?;
+                }
+            }
+        }
+        inputs.ok_or_else(|| de::Error::missing_field("inputs"))
+    }
 }
 
 #[cfg(test)]
