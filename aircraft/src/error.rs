@@ -1,11 +1,13 @@
 //! The one error type: a named field outside its allowed range.
 
+use elektrail_model::number::Shown;
+
 /// A value outside its allowed range: names the field, the value and the range.
 ///
 /// Also used for a state that became non-finite during a step
 /// (`field = "state.vel"`, `allowed = "finite"`).
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[error("`{field}` = {value} is invalid: allowed {allowed}")]
+#[error("`{field}` = {} is invalid: allowed {allowed}", elektrail_model::number::Shown(*.value))]
 pub struct AircraftError {
     /// Dotted field name, as in the serialised configuration.
     pub field: String,
@@ -37,7 +39,7 @@ pub(crate) fn check_range(field: &str, value: f64, lo: f64, hi: f64) -> Result<(
 
 #[cold]
 fn range_error(field: &str, value: f64, lo: f64, hi: f64) -> AircraftError {
-    AircraftError::new(field, value, &format!("[{lo}, {hi}]"))
+    AircraftError::new(field, value, &format!("[{}, {}]", Shown(lo), Shown(hi)))
 }
 
 /// `Ok` if `lo < value <= hi` and finite, else the named error.
@@ -45,7 +47,11 @@ pub(crate) fn check_pos(field: &str, value: f64, hi: f64) -> Result<(), Aircraft
     if value.is_finite() && value > 0.0 && value <= hi {
         Ok(())
     } else {
-        Err(AircraftError::new(field, value, &format!("(0, {hi}]")))
+        Err(AircraftError::new(
+            field,
+            value,
+            &format!("(0, {}]", Shown(hi)),
+        ))
     }
 }
 
@@ -69,5 +75,5 @@ fn vec_error(field: &str, v: &nalgebra::Vector3<f64>, max_norm: f64) -> Aircraft
     if let Some(bad) = v.iter().find(|c| !c.is_finite()) {
         return AircraftError::new(field, *bad, "finite components");
     }
-    AircraftError::new(field, v.norm(), &format!("magnitude ≤ {max_norm}"))
+    AircraftError::new(field, v.norm(), &format!("magnitude ≤ {}", Shown(max_norm)))
 }

@@ -17,10 +17,12 @@
 //! (eqs. 4–12), [`segment`] (eqs. 13–22, 24–26 for one coupled group),
 //! [`phase`] (Table 1 phases), [`sizing`] (eqs. 23, 27–31), [`run`] (a whole
 //! landing or take-off, steppable for co-simulation), [`reproduction`]
-//! (Tables 8–13 side by side), [`ode`] (the integrator).
+//! (Tables 8–13 side by side), [`ode`] (the integrator); [`number`] shows
+//! numbers in error messages.
 
 pub mod cord;
 pub mod forces;
+pub mod number;
 pub mod ode;
 pub mod params;
 pub mod phase;

@@ -249,11 +249,11 @@ pub enum Stop {
 /// Integration failure.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum OdeError {
-    #[error("step size underflow at t = {t} s (h = {h} s): the right-hand side is not smooth enough or not finite")]
+    #[error("step size underflow at t = {t} s (h = {} s): the right-hand side is not smooth enough or not finite", crate::number::Shown(*.h))]
     StepUnderflow { t: f64, h: f64 },
     #[error("non-finite state at t = {t} s")]
     NonFinite { t: f64 },
-    #[error("step at t = {t} s of h = {h} s does not advance time (t + h == t in floating point)")]
+    #[error("step at t = {t} s of h = {} s does not advance time (t + h == t in floating point)", crate::number::Shown(*.h))]
     NoProgress { t: f64, h: f64 },
     #[error("step budget of {steps} RK steps exhausted at t = {t} s before t_end = {t_end} s: the mean step fell below h_max/64, the run cannot progress")]
     StepBudget { t: f64, t_end: f64, steps: u64 },
@@ -263,7 +263,7 @@ pub enum OdeError {
     SampleBudget { t: f64, t_end: f64, samples: usize },
     #[error("non-finite integration input at the start: t = {t} s, t_end = {t_end} s, or a state component")]
     NonFiniteInput { t: f64, t_end: f64 },
-    #[error("tolerance `{field}` = {value} is invalid: allowed {allowed}")]
+    #[error("tolerance `{field}` = {} is invalid: allowed {allowed}", crate::number::Shown(*.value))]
     InvalidTolerance {
         field: &'static str,
         value: f64,

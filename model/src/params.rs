@@ -228,7 +228,7 @@ fn check(
     } else {
         Err(ParamError {
             field: field.to_string(),
-            value: format!("{v}"),
+            value: crate::number::shown(v),
             allowed: words.to_string(),
         })
     }
@@ -348,7 +348,7 @@ impl Parameters {
                                 if k < 9 { "rebound" } else { "stretch" },
                                 k % 9
                             ),
-                            value: v.to_string(),
+                            value: crate::number::shown(*v),
                             allowed: "a finite number".into(),
                         });
                     }

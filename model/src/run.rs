@@ -231,7 +231,7 @@ impl Run {
         if !(cfg.x_br_i.is_finite() && cfg.x_br_i > x_start(&cfg.params)) {
             return Err(ModelError::Param(crate::params::ParamError {
                 field: "x_br_i".into(),
-                value: cfg.x_br_i.to_string(),
+                value: crate::number::shown(cfg.x_br_i),
                 allowed: format!(
                     "finite and > carriage start x0 = {} m",
                     x_start(&cfg.params)
@@ -244,7 +244,7 @@ impl Run {
         if !t0.is_finite() {
             return Err(ModelError::Param(crate::params::ParamError {
                 field: "start_time".into(),
-                value: t0.to_string(),
+                value: crate::number::shown(t0),
                 allowed: "a finite time in s".into(),
             }));
         }
@@ -344,7 +344,7 @@ impl Run {
         if t_end.is_nan() {
             return Err(ModelError::Param(crate::params::ParamError {
                 field: "t_end".into(),
-                value: t_end.to_string(),
+                value: crate::number::shown(t_end),
                 allowed: "a time in s, not NaN".into(),
             }));
         }

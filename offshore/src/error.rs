@@ -1,5 +1,9 @@
 //! Errors: bad input names the field, the value and the allowed range. A
 //! landing that fails is not an error (it is a record with `result = failed`).
+//! Numbers are shown by [`Shown`] (shortest round-trip, exponent form
+//! outside 1e-4…1e9), as in every range error of the workspace.
+
+pub use elektrail_model::number::Shown;
 
 /// Why a landing or take-off could not be computed.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -48,7 +52,7 @@ impl OffshoreError {
         Self::Model(e.to_string())
     }
 
-    /// An [`OffshoreError::Input`] error.
+    /// An [`OffshoreError::Input`] error (an f64 `value`: pass [`Shown`]).
     pub fn input(field: &str, value: impl std::fmt::Display, allowed: &str) -> Self {
         OffshoreError::Input {
             field: field.to_string(),
@@ -71,6 +75,6 @@ pub(crate) fn check(
     if ok {
         Ok(())
     } else {
-        Err(OffshoreError::input(field, v, words))
+        Err(OffshoreError::input(field, Shown(v), words))
     }
 }

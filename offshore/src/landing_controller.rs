@@ -94,7 +94,11 @@ fn check_step(h: f64) -> Result<(), OffshoreError> {
 #[cold]
 #[inline(never)]
 fn bad_step(h: f64) -> OffshoreError {
-    OffshoreError::input("h", h, &format!("(0, {MAX_CONTROL_STEP_S}] s"))
+    OffshoreError::input(
+        "h",
+        crate::error::Shown(h),
+        &format!("(0, {MAX_CONTROL_STEP_S}] s"),
+    )
 }
 
 /// Every component finite, else an input error naming `field`.
@@ -103,7 +107,11 @@ fn bad_step(h: f64) -> OffshoreError {
 fn finite_input(field: &str, v: &[f64]) -> Result<(), OffshoreError> {
     match v.iter().find(|x| !x.is_finite()) {
         None => Ok(()),
-        Some(x) => Err(OffshoreError::input(field, x, "finite")),
+        Some(x) => Err(OffshoreError::input(
+            field,
+            crate::error::Shown(*x),
+            "finite",
+        )),
     }
 }
 
@@ -1658,7 +1666,7 @@ impl LandingController<ExtrapolatedMotion> {
         if !(big_h.is_finite() && big_h > 0.0) {
             return Err(OffshoreError::input(
                 "communication step",
-                big_h,
+                crate::error::Shown(big_h),
                 "finite and > 0 s",
             ));
         }

@@ -754,4 +754,45 @@ mod tests {
             assert_eq!(field_of(i.validate().unwrap_err()), field);
         }
     }
+
+    /// Harden (issue 13 leftovers): every range error shows its value by
+    /// `elektrail_model::number::Shown` — 1e300 and 1e-300 in exponent form,
+    /// not as 300-digit decimals — whichever crate checks it (offshore's
+    /// `check`, the aircraft's, the carriage parameters', the sea's).
+    #[test]
+    fn range_errors_show_tiny_and_huge_values_in_exponent_form() {
+        let shown = |e: OffshoreError| {
+            let s = e.to_string();
+            assert!(s.len() < 200, "{s}");
+            assert!(!s.contains("0000000000"), "{s}");
+            s
+        };
+        for (v, text) in [(1e300, "1e300"), (-1e-300, "-1e-300"), (-1e300, "-1e300")] {
+            // offshore's own check
+            let mut i = LandingInputs::default();
+            i.tolerances.dx_m = v;
+            let e = shown(i.validate().unwrap_err());
+            assert!(
+                e.contains(&format!("`tolerances.dx_m` = {text} is invalid")),
+                "{e}"
+            );
+            let mut i = LandingInputs::default();
+            i.coupling.dt_window_s = v;
+            let e = shown(i.validate().unwrap_err());
+            assert!(e.contains(&format!("= {text} is invalid")), "{e}");
+            // the aircraft's
+            let mut i = LandingInputs::default();
+            i.approach.autopilot.k_h = v;
+            let e = shown(i.validate().unwrap_err());
+            assert!(
+                e.contains(&format!("`autopilot.k_h` = {text} is invalid")),
+                "{e}"
+            );
+            // the carriage parameters'
+            let mut i = LandingInputs::default();
+            i.params.d = v;
+            let e = shown(i.validate().unwrap_err());
+            assert!(e.contains(&format!("params.d` = {text} is invalid")), "{e}");
+        }
+    }
 }

@@ -6,7 +6,7 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum WaveError {
     /// A numeric parameter is outside its allowed range (or is NaN / infinite).
-    #[error("invalid {field} = {value}: allowed {allowed}")]
+    #[error("invalid {field} = {}: allowed {allowed}", elektrail_model::number::Shown(*.value))]
     InvalidParameter {
         /// Name of the parameter, e.g. `"hs"` or `"gamma"`.
         field: &'static str,
