@@ -794,5 +794,19 @@ mod tests {
             let e = shown(i.validate().unwrap_err());
             assert!(e.contains(&format!("params.d` = {text} is invalid")), "{e}");
         }
+        // the sea's (checked when the platform is built)
+        for (v, text) in [(1e300, "1e300"), (-1e-300, "-1e-300")] {
+            let mut i = LandingInputs {
+                sea: Some(barge_parametric()),
+                ..LandingInputs::default()
+            };
+            let wave_motion::ResponseModel::Parametric(p) = &mut i.sea.as_mut().unwrap().response
+            else {
+                panic!("parametric preset")
+            };
+            p.heave.as_mut().unwrap().static_gain = v;
+            let e = shown(crate::land(&i, 1).unwrap_err());
+            assert!(e.contains(&format!("static_gain = {text}: allowed")), "{e}");
+        }
     }
 }

@@ -157,6 +157,15 @@ fn finite(name: &str, v: f64) -> Result<f64, CliError> {
     }
 }
 
+/// `--wave-heading DEG` in radians: any finite number of degrees, reduced
+/// into [−360°, 360°] first when beyond (`%`, exact), so the radians are
+/// within the ±2π the library accepts for `mean_direction_rad`; a heading
+/// within ±360° converts as it always did (the same bits in a record).
+fn wave_heading_rad(deg: f64) -> Result<f64, CliError> {
+    let d = finite("wave-heading", deg)?;
+    Ok(if d.abs() > 360.0 { d % 360.0 } else { d }.to_radians())
+}
+
 impl SeaArgs {
     /// Options given that only make sense with a sea state.
     fn sea_only_options(&self) -> Vec<&'static str> {
@@ -277,8 +286,7 @@ impl SeaArgs {
         Ok(Some(PlatformMotionConfig {
             sea: SeaState {
                 spectrum,
-                mean_direction_rad: finite("wave-heading", self.wave_heading.unwrap_or(0.0))?
-                    .to_radians(),
+                mean_direction_rad: wave_heading_rad(self.wave_heading.unwrap_or(0.0))?,
                 spreading,
             },
             synthesis: SynthesisConfig {
@@ -550,6 +558,32 @@ mod tests {
             .unwrap_err()
             .message
             .contains("--tp"));
+    }
+
+    /// `--wave-heading` beyond a turn reduces in degrees (the library bounds
+    /// the radians to ±2π); within a turn the radians are the same bits as
+    /// before the bound.
+    #[test]
+    fn wave_headings_beyond_a_turn_reduce_to_the_same_direction() {
+        let dir = |d: f64| {
+            let a = SeaArgs {
+                wave_heading: Some(d),
+                ..args(Some(2.0), Some(8.0))
+            };
+            a.config().unwrap().unwrap().sea.mean_direction_rad
+        };
+        for (d, r) in [
+            (720.0, 0.0),
+            (-720.0, -0.0),
+            (400.0, 40.0),
+            (-370.5, -10.5),
+            (1e300, 1e300 % 360.0),
+        ] {
+            assert_eq!(dir(d).to_bits(), f64::to_radians(r).to_bits(), "{d}");
+        }
+        for d in [0.0, 30.0, -360.0, 360.0, 123.456, -359.999] {
+            assert_eq!(dir(d).to_bits(), f64::to_radians(d).to_bits(), "{d}");
+        }
     }
 
     #[test]

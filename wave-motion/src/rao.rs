@@ -716,6 +716,7 @@ pub struct ParametricMode {
     /// Damping ratio ζ [-] (0 < ζ < 2).
     pub damping_ratio: f64,
     /// Static gain G [-]: 1 = follows the wave (heave) or its slope (roll/pitch) at ω → 0.
+    /// In [0, 10] ([`STATIC_GAIN_MAX`]).
     pub static_gain: f64,
     /// Effective excitation depth d [m] (≥ 0) of the short-wave roll-off e^{−ω²d/g}.
     pub rolloff_depth_m: f64,
@@ -753,6 +754,13 @@ pub fn box_slope_factor(u: f64) -> f64 {
     }
 }
 
+/// Largest [`ParametricMode::static_gain`] accepted [-]. Assumed: a floating
+/// body follows the wave (heave) and its slope (roll, pitch) at long waves,
+/// G = 1 (every preset); 10× leaves room for sensitivity studies, while
+/// G = 1e300 moved the deck by 1e300 m and ended in a meaningless failed
+/// landing instead of an error (heave is not covered by the small-angle rule).
+pub const STATIC_GAIN_MAX: f64 = 10.0;
+
 impl ParametricMode {
     /// Check the parameters; errors name the field.
     pub fn validate(&self) -> Result<()> {
@@ -773,8 +781,8 @@ impl ParametricMode {
         check(
             "static_gain",
             self.static_gain,
-            "finite static_gain >= 0",
-            self.static_gain >= 0.0,
+            "0 <= static_gain <= 10",
+            (0.0..=STATIC_GAIN_MAX).contains(&self.static_gain),
         )?;
         check(
             "rolloff_depth_m",

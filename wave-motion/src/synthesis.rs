@@ -53,7 +53,7 @@ pub struct SeaState {
     /// Point spectrum S(ω).
     pub spectrum: Spectrum,
     /// Mean wave propagation direction θ̄ [rad], anticlockwise from global x
-    /// (direction the waves travel towards).
+    /// (direction the waves travel towards), within ±2π.
     pub mean_direction_rad: f64,
     /// Directional spreading; `None` = long-crested.
     pub spreading: Option<CosineSpreading>,
@@ -262,11 +262,14 @@ fn bins(cum: &[f64], m0: f64, n: usize, lambda: f64) -> Vec<Bin> {
 /// The sea's mean direction and the synthesis band of `cfg`: the band
 /// [ω_lo, ω_hi] of the synthesis (validated).
 pub(crate) fn check_sea(sea: &SeaState, cfg: &SynthesisConfig) -> Result<(f64, f64)> {
+    // ±2π like the platform and rail headings: the portable sin/cos's
+    // reduction is exact there, and a direction is only defined modulo 2π
+    // (the CLI reduces degrees beyond ±360° before converting)
     check(
         "mean_direction_rad",
         sea.mean_direction_rad,
-        "finite mean_direction_rad",
-        true,
+        "-2π <= mean_direction_rad <= 2π",
+        sea.mean_direction_rad.abs() <= std::f64::consts::TAU,
     )?;
     let (lo, hi) = cfg
         .omega_range

@@ -563,5 +563,58 @@ fn huge_periods_and_headings_are_refused_by_name() {
     let mut c = base.clone();
     c.rail.axis_heading_rad = -std::f64::consts::TAU;
     c.platform_heading_rad = std::f64::consts::TAU;
+    c.sea.mean_direction_rad = std::f64::consts::TAU;
+    PlatformMotion::new(c).unwrap();
+}
+
+/// Harden (issue 13 leftovers): the sea's mean direction is bounded like the
+/// headings (±2π; it was only checked finite, so 1e300 rad lost the angle in
+/// the portable sin/cos), and a parametric mode's static gain to [0, 10]
+/// (1e300 moved the deck by 1e300 m: a meaningless failed landing). Both are
+/// refused by name, with the value in exponent form.
+#[test]
+fn sea_direction_and_static_gain_are_bounded() {
+    use wave_motion::{PlatformMotion, PlatformMotionConfig, PlatformPreset, ResponseModel};
+    let base = PlatformMotionConfig::preset(2.0, 8.0, PlatformPreset::BargeParametric, 5).unwrap();
+    let refused = |c: PlatformMotionConfig, what: &str| {
+        let e = c.validate().unwrap_err().to_string();
+        assert!(e.contains(what), "{e}");
+        let e = PlatformMotion::new(c).unwrap_err().to_string();
+        assert!(e.contains(what), "{e}");
+    };
+    for (d, shown) in [
+        (1e300, "1e300"),
+        (-1e300, "-1e300"),
+        (std::f64::consts::TAU + 1e-9, "6.283185308179586"),
+    ] {
+        let mut c = base.clone();
+        c.sea.mean_direction_rad = d;
+        refused(
+            c,
+            &format!("mean_direction_rad = {shown}: allowed -2π <= mean_direction_rad <= 2π"),
+        );
+    }
+    for (g, shown) in [(1e300, "1e300"), (10.5, "10.5"), (-1e-300, "-1e-300")] {
+        for dof in 0..3 {
+            let mut c = base.clone();
+            let ResponseModel::Parametric(p) = &mut c.response else {
+                panic!("parametric preset")
+            };
+            let m = [&mut p.heave, &mut p.pitch, &mut p.surge][dof]
+                .as_mut()
+                .unwrap();
+            m.static_gain = g;
+            refused(
+                c,
+                &format!("static_gain = {shown}: allowed 0 <= static_gain <= 10"),
+            );
+        }
+    }
+    let mut c = base.clone();
+    let ResponseModel::Parametric(p) = &mut c.response else {
+        panic!("parametric preset")
+    };
+    p.heave.as_mut().unwrap().static_gain = wave_motion::rao::STATIC_GAIN_MAX;
+    c.sea.mean_direction_rad = -std::f64::consts::TAU;
     PlatformMotion::new(c).unwrap();
 }
