@@ -346,7 +346,7 @@ fn wave_off_stops_the_empty_carriage() {
 
 /// Convergence of the coupling, over 20 seeds at Hs 2 and 4 m on the barge:
 /// the default (carriage every 50 ms with the deck and wind at mid-interval,
-/// 5 ms in the window, rtol 1e-6, deck nodes every 0.2 s) against (a) a fine
+/// 5 ms in the window, rtol 1e-4, deck nodes every 0.2 s) against (a) a fine
 /// coupling (0.5 ms window, 2 ms carriage, rtol 1e-10, deck synthesised at
 /// every evaluation) with the same aircraft steps and (b) the full reference
 /// (aircraft steps 2 ms too: the autopilot samples 10–20× faster, so the

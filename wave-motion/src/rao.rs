@@ -218,6 +218,29 @@ impl RaoTable {
         OmegaAt::Lerp(j, f)
     }
 
+    /// [`RaoTable::omega_at`] starting the search at cell `hint` (the
+    /// previous point's, for points in ascending ω; updated): the same cell
+    /// and weight, since on a strictly increasing grid exactly one cell j has
+    /// ω_{j−1} ≤ ω < ω_j.
+    fn omega_at_hinted(&self, omega: f64, hint: &mut usize) -> OmegaAt {
+        let w = &self.omega;
+        let n = w.len();
+        if n < 2 || !(omega > w[0] && omega < w[n - 1]) {
+            return self.omega_at(omega); // ends, outside, a single node, NaN
+        }
+        let mut j = (*hint).clamp(1, n - 1);
+        let mut steps = 0;
+        while w[j] <= omega && j < n - 1 && steps < 4 {
+            j += 1;
+            steps += 1;
+        }
+        if !(w[j - 1] <= omega && omega < w[j]) {
+            j = w.partition_point(|&x| x <= omega).clamp(1, n - 1);
+        }
+        *hint = j;
+        OmegaAt::Lerp(j, (omega - w[j - 1]) / (w[j] - w[j - 1]))
+    }
+
     fn interp_omega(&self, h: usize, at: OmegaAt) -> Complex {
         match at {
             OmegaAt::Node(w) => self.node(h, w),
@@ -233,12 +256,33 @@ impl RaoTable {
     /// the single one) and frequencies with their interpolation weights.
     fn bracket(&self, omega: f64, beta: f64) -> Bracket {
         let omega = self.omega_at(omega);
+        Bracket {
+            omega,
+            heading: self.heading_at(beta),
+        }
+    }
+
+    /// [`RaoTable::bracket`] with the frequency search from `hint.cell` and
+    /// the heading part reused when β is the previous point's (bit for bit the
+    /// same bracket).
+    fn bracket_hinted(&self, omega: f64, beta: f64, hint: &mut Hint) -> Bracket {
+        let omega = self.omega_at_hinted(omega, &mut hint.cell);
+        let heading = match hint.heading {
+            Some((b, h)) if b == beta.to_bits() => h,
+            _ => {
+                let h = self.heading_at(beta);
+                hint.heading = Some((beta.to_bits(), h));
+                h
+            }
+        };
+        Bracket { omega, heading }
+    }
+
+    /// The heading part of [`RaoTable::bracket`].
+    fn heading_at(&self, beta: f64) -> HeadingBracket {
         let nh = self.heading.len();
         if nh == 1 {
-            return Bracket {
-                omega,
-                heading: None,
-            };
+            return None;
         }
         let two_pi = 2.0 * std::f64::consts::PI;
         let h0 = self.heading[0];
@@ -251,10 +295,7 @@ impl RaoTable {
         } else {
             (j - 1, j, self.heading[j - 1], self.heading[j])
         };
-        Bracket {
-            omega,
-            heading: Some((i0, i1, (b - x0) / (x1 - x0))),
-        }
+        Some((i0, i1, (b - x0) / (x1 - x0)))
     }
 
     /// The interpolated value at a [`RaoTable::bracket`] of this table's
@@ -294,6 +335,18 @@ enum OmegaAt {
     Zero,
     /// Between nodes j − 1 and j, weight f of node j.
     Lerp(usize, f64),
+}
+
+/// The heading part of a [`Bracket`]: (heading i0, heading i1, weight of
+/// i1), `None` for a single heading.
+type HeadingBracket = Option<(usize, usize, f64)>;
+
+/// Where the previous point fell ([`RaoTable::bracket_hinted`]): its
+/// frequency cell and (β bits, heading bracket).
+#[derive(Debug, Clone, Copy, Default)]
+struct Hint {
+    cell: usize,
+    heading: Option<(u64, HeadingBracket)>,
 }
 
 /// Position of (ω, β) on a table's grids.
@@ -365,8 +418,11 @@ impl RaoSet {
 
     /// H_dof(ω_k, β_k) of every DOF at every point `(ω_k, β_k)`, indexed by
     /// [`Dof::index`] (zeros for a DOF without a table): the values of
-    /// [`RaoSet::eval`], with the grid search done once per point for all
-    /// tables that share their grids (a BEM database's six).
+    /// [`RaoSet::eval`] bit for bit, with the grid search done once per
+    /// point for all tables that share their grids (a BEM database's six),
+    /// starting from the previous point's cell (a synthesis's components come
+    /// in ascending ω), and the heading bracket reused while β repeats (a
+    /// long-crested sea).
     pub fn eval_points(&self, points: &[(f64, f64)]) -> [Vec<Complex>; 6] {
         // for each table, the first table with the same grids
         let mut lead = [usize::MAX; 6];
@@ -384,12 +440,13 @@ impl RaoSet {
             v.reserve_exact(points.len());
         }
         let mut br: [Option<Bracket>; 6] = [None; 6];
+        let mut hint = [Hint::default(); 6];
         for &(omega, beta) in points {
             for i in 0..6 {
                 let value = match self.tables[i].as_deref() {
                     Some(t) => {
                         let b = if lead[i] == i {
-                            let b = t.bracket(omega, beta);
+                            let b = t.bracket_hinted(omega, beta, &mut hint[i]);
                             br[i] = Some(b);
                             b
                         } else {

@@ -618,3 +618,57 @@ fn sea_direction_and_static_gain_are_bounded() {
     c.sea.mean_direction_rad = -std::f64::consts::TAU;
     PlatformMotion::new(c).unwrap();
 }
+
+/// `RaoSet::eval_points` (the grid search from the previous point's cell,
+/// the heading bracket reused for an equal β) is `RaoSet::eval` bit for bit:
+/// ascending frequencies as a synthesis gives them, descending, jumps,
+/// the grid's nodes and ends, outside it, NaN, one β and changing β.
+#[test]
+fn eval_points_is_eval_bit_for_bit() {
+    let bem = match PlatformPreset::SemiSub.response() {
+        ResponseModel::Table(t) => t,
+        _ => panic!("the semisub preset is a BEM table set"),
+    };
+    for set in [bem, sample_set()] {
+        let grid = Dof::ALL
+            .iter()
+            .find_map(|&d| set.get(d))
+            .unwrap()
+            .omegas()
+            .to_vec();
+        let (lo, hi) = (grid[0], grid[grid.len() - 1]);
+        let mut x = 0.123_456_789_f64;
+        let mut next = || {
+            x = (x * 9301.0 + 0.497).fract();
+            x
+        };
+        let mut points = Vec::new();
+        for k in 0..400 {
+            points.push((lo * 0.5 + (hi * 1.1 - lo * 0.5) * k as f64 / 399.0, 0.3));
+        }
+        for k in (0..50).rev() {
+            points.push((lo + (hi - lo) * k as f64 / 49.0, 0.3));
+        }
+        for _ in 0..200 {
+            let w = lo + (hi - lo) * next();
+            let b = if next() < 0.5 {
+                0.3
+            } else {
+                7.0 * next() - 3.5
+            };
+            points.push((w, b));
+        }
+        points.extend(grid.iter().map(|&w| (w, -2.0)));
+        points.extend([(f64::NAN, 0.3), (1.0, f64::NAN), (0.0, 0.3), (hi, PI)]);
+        let got = set.eval_points(&points);
+        for dof in Dof::ALL {
+            for (k, &(w, b)) in points.iter().enumerate() {
+                let (e, g) = (set.eval(dof, w, b), got[dof.index()][k]);
+                assert!(
+                    e.re.to_bits() == g.re.to_bits() && e.im.to_bits() == g.im.to_bits(),
+                    "{dof:?} at ({w}, {b}): {e:?} vs {g:?}"
+                );
+            }
+        }
+    }
+}
