@@ -60,6 +60,9 @@ DOFS = ["surge", "sway", "heave", "roll", "pitch", "yaw"]
 # the vertical actuator's complementary filter (elektrail_offshore::interface::
 # VerticalFilter::TAU_Z_S, TAU_V_S; assumed there) [s]
 TAU_Z, TAU_V = 0.2, 0.3
+# the window's along-track motor tracker: bandwidth [rad/s] and damping ratio
+# (elektrail_offshore::sync::Tracker::default(); assumed there)
+TRACKER_OMEGA, TRACKER_ZETA = 8.0, 0.9
 
 
 def wrap_pi(a):
@@ -112,15 +115,21 @@ def derived_tolerance(ch, rec):
     vert_pos = late * (dz_f + dv_f / wv)
     vert_rate = late * 2.0 * (wv * dz_f + dv_f)
     yaw = late * gain(wy) * jy * acc(wy)
+    # the along-track motor tracker (offshore sync::Tracker::default())
+    w_t, z_t = TRACKER_OMEGA, TRACKER_ZETA
+    sq = math.sqrt(1.0 - z_t * z_t)
+    a_e = w_t * w_t * jp[0] + 2.0 * z_t * w_t * jv[0]
+    track_vel = late * h * a_e / sq * acc(z_t * w_t)
+    track_pos = late * (0.5 * h * h * a_e + h * a_e / (w_t * sq)) * acc(z_t * w_t)
     rail = inp["sea"]["rail"]
     lever = abs(rail["x_m"]) + rec["rail_length_m"] + abs(rail["z_m"])
     jerk = (ch.dacc[0] + ch.dacc[2] + lever * (ch.dacc[3] + ch.dacc[4])) / h
     tau_e = max(h - 0.5 * cp["dt_window_s"], 0.0)
     car_pos = 0.5 * jerk * tau_e * ch.t_fine ** 2
     car_vel = jerk * tau_e * ch.t_fine
-    dv_x = dv[0] + car_vel
+    dv_x = dv[0] + car_vel + track_vel
     t = {
-        "dx_m": (e_pos(0) + car_pos) / tol["dx_m"],
+        "dx_m": (e_pos(0) + car_pos + track_pos) / tol["dx_m"],
         "dy_m": (e_pos(1) + lat) / tol["dy_m"],
         "dvx_m_s": dv_x / tol["dvx_m_s"],
         "sink_rate_m_s": (dv[2] + vert_rate) / tol["sink_rate_m_s"],
@@ -132,7 +141,7 @@ def derived_tolerance(ch, rec):
     for key in ("stop_x_m", "uav_accel_m_s2", "carriage_accel_m_s2", "cord_strain"):
         m = rec["margins"][key]
         m = 0.0 if m is None else m
-        t[key] = max(1.0 - m, 0.0) * 2.0 * dv_x / rec["v_sync_m_s"] + car_pos / rec["rail_length_m"]
+        t[key] = max(1.0 - m, 0.0) * 2.0 * dv_x / rec["v_sync_m_s"] + (car_pos + track_pos) / rec["rail_length_m"]
     floor = 2.4e-7 / tol["dz_m"]  # the landing's own 0.2 s deck nodes
     return {k: v + floor for k, v in t.items()}
 

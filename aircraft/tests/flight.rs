@@ -277,64 +277,213 @@ fn crosswind_is_flown_crabbed_on_the_centre_line() {
     assert!(s.roll.abs() < 0.01);
 }
 
-#[test]
-fn approaches_in_turbulence_stay_stable_and_reach_the_capture_point() {
+/// What the turbulent approaches of [`turbulence_statistics`] did, over the
+/// seeds: per-seed violations of the hard bounds, and the distribution.
+#[derive(Debug, Default)]
+struct TurbulenceStats {
+    seeds: usize,
+    /// Per-seed statements that must never fail (empty when all hold).
+    hard: Vec<String>,
+    /// Seeds whose airspeed left the (20, 30) m/s band at any step.
+    outside_band: usize,
+    /// Seeds whose α reached the C_L,max angle (C_L held beyond it: no
+    /// post-stall model) at any step.
+    alpha_max_reached: usize,
+    min_airspeed: f64,
+    max_airspeed: f64,
+    worst_accel: f64,
+    worst_y: f64,
+    worst_y_final: f64,
+    /// Fraction of seeds with |y| > 2 m over the last 100 m.
+    frac_y_final_over_2: f64,
+    /// Fraction of seeds with |z| > 1 m at the capture point.
+    frac_dz_over_1: f64,
+    mean_sink: f64,
+    sd_sink: f64,
+    worst_dz: f64,
+    sink_range: (f64, f64),
+}
+
+/// Never-exceed airspeed for the turbulence statistics [m/s]. **Assumed**
+/// 35 m/s = 1.4 × the 25 m/s approach airspeed: `AircraftParams` has no
+/// structural or never-exceed speed (none is published for the AP3), and a
+/// speed hold that lets a W20 10 m/s Dryden gust (σ_u ≈ 1.9 m/s at the
+/// approach's heights) carry the aircraft 10 m/s (≈ 5 σ_u) above its
+/// reference is broken.
+const V_NE_ASSUMED: f64 = 35.0;
+
+/// Largest fraction of seeds whose airspeed may leave (20, 30) m/s at some
+/// step of the 700 m approach in W20 10 m/s turbulence. Measured over seeds
+/// 0–399: 15 (3.75 %) with the polar draws, 8 (2.0 %) with the ziggurat's;
+/// with p = 3.75 % the count's standard deviation over 400 seeds is 3.8, so
+/// 6 % (24 seeds) is ≈ 3 σ above the measured rate.
+const MAX_FRACTION_OUTSIDE_BAND: f64 = 0.06;
+
+/// `n` turbulent approaches (W20 10 m/s, from 0.2 rad, σ_w scaled by
+/// `sigma_scale` from the default 0.1 W20, dispersion drawn per seed) with
+/// autopilot `ap`: the hard per-seed bounds and the distribution.
+fn turbulence_statistics(ap: &AutopilotConfig, sigma_scale: f64, n: u64) -> TurbulenceStats {
     let p = AircraftParams::default();
-    let mut worst_dz: f64 = 0.0;
-    let mut worst_accel: f64 = 0.0;
-    let (mut worst_y, mut worst_y_final): (f64, f64) = (0.0, 0.0);
-    let mut worst_sink: (f64, f64) = (f64::INFINITY, f64::NEG_INFINITY);
-    let mut sum_sink = 0.0;
-    for seed in 0..40 {
+    let v_stall = p.v_stall();
+    let mut cfg = turbulent(10.0, 0.2);
+    cfg.turbulence = Some(DrydenConfig {
+        sigma_w_m_s: Some(sigma_scale * 0.1 * 10.0),
+        ..DrydenConfig::default()
+    });
+    let mut st = TurbulenceStats {
+        seeds: n as usize,
+        min_airspeed: f64::INFINITY,
+        sink_range: (f64::INFINITY, f64::NEG_INFINITY),
+        ..TurbulenceStats::default()
+    };
+    let (mut sum_sink, mut sum_sink2) = (0.0, 0.0);
+    let (mut n_y2, mut n_dz1) = (0usize, 0usize);
+    for seed in 0..n {
         let d = DispersionSigma::default().draw(seed).unwrap();
-        let (mut ac, mut wind) = approach(turbulent(10.0, 0.2), seed, &d, 700.0);
+        let wind = Wind::new(cfg.clone(), seed).unwrap();
+        let dist = 700.0;
+        let start = Vector3::new(-dist, 0.0, 0.05 * dist);
+        let w0 = wind.config().mean_velocity(start.z);
+        let mut wind = wind;
+        let mut ac = Aircraft::on_final(p.clone(), ap.clone(), dist, &d, &w0).unwrap();
+        // `fly` asserts arrival (x ≥ 0 before t = 400 s) per seed
         let f = fly(&mut ac, &mut wind, &TetherLaw::Slack, 0.01, 0.0);
         let s = &f.at_capture;
-        // Lateral gusts of σ_v ≈ 1.7 m/s with T_v ≈ 6 s push the aircraft off the
-        // centre line by metres high up; the track is recovered before capture.
-        worst_y = worst_y.max(f.max_abs_y);
-        worst_y_final = worst_y_final.max(f.max_abs_y_final);
-        assert!(f.max_abs_y < 10.0, "seed {seed}: |y| up to {}", f.max_abs_y);
-        assert!(
-            f.min_airspeed > 20.0 && f.max_airspeed < 30.0,
-            "seed {seed}: airspeed {}..{}",
-            f.min_airspeed,
-            f.max_airspeed
+        let mut hard = |ok: bool, what: String| {
+            if !ok {
+                st.hard.push(format!("seed {seed}: {what}"));
+            }
+        };
+        // Physical bounds, per seed, for any realisation: above the stall
+        // speed from C_L,max (17.1 m/s), below the assumed never-exceed
+        // speed, the approach stable (|y| < 10 m after the initial correction), the
+        // work–energy balance closed.
+        hard(
+            f.min_airspeed > v_stall,
+            format!(
+                "airspeed {} below the stall speed {v_stall}",
+                f.min_airspeed
+            ),
         );
-        assert!(
-            f.max_alpha < p.alpha_max(),
-            "seed {seed}: α reached {}",
-            f.max_alpha
+        hard(
+            f.max_airspeed < V_NE_ASSUMED,
+            format!("airspeed {} above {V_NE_ASSUMED} m/s", f.max_airspeed),
         );
-        // Gust-induced lift is bounded by C_L,max only (no load-factor limit on
-        // what the air does): at 25 m/s that is 2.4 g of lift, ≤ 1.4 g net.
-        assert!(
-            f.max_accel < 1.5 * p.g,
-            "seed {seed}: accel {}",
-            f.max_accel
+        hard(f.max_abs_y < 10.0, format!("|y| up to {}", f.max_abs_y));
+        // Gust-induced lift is bounded by C_L,max only (no load-factor limit
+        // on what the air does): ½ ρ V² S C_L,max − m g at V_NE.
+        let a_max = (V_NE_ASSUMED / v_stall).powi(2) * p.g - p.g;
+        hard(
+            f.max_accel < a_max,
+            format!("accel {} above the C_L,max bound {a_max}", f.max_accel),
         );
-        worst_accel = worst_accel.max(f.max_accel);
-        assert!(f.energy_residual_j.abs() < 1e-6 * f.work_scale_j);
-        worst_dz = worst_dz.max(s.pos.z.abs());
-        worst_sink = (worst_sink.0.min(-s.vel.z), worst_sink.1.max(-s.vel.z));
-        sum_sink += -s.vel.z;
+        hard(
+            f.energy_residual_j.abs() < 1e-6 * f.work_scale_j,
+            format!("energy residual {} J", f.energy_residual_j),
+        );
+        st.alpha_max_reached += (f.max_alpha >= p.alpha_max()) as usize;
+        let outside = !(f.min_airspeed > 20.0 && f.max_airspeed < 30.0);
+        st.outside_band += outside as usize;
+        st.min_airspeed = st.min_airspeed.min(f.min_airspeed);
+        st.max_airspeed = st.max_airspeed.max(f.max_airspeed);
+        st.worst_accel = st.worst_accel.max(f.max_accel);
+        st.worst_y = st.worst_y.max(f.max_abs_y);
+        st.worst_y_final = st.worst_y_final.max(f.max_abs_y_final);
+        n_y2 += (f.max_abs_y_final > 2.0) as usize;
+        n_dz1 += (s.pos.z.abs() > 1.0) as usize;
+        st.worst_dz = st.worst_dz.max(s.pos.z.abs());
+        let sink = -s.vel.z;
+        st.sink_range = (st.sink_range.0.min(sink), st.sink_range.1.max(sink));
+        sum_sink += sink;
+        sum_sink2 += sink * sink;
     }
-    let mean_sink = sum_sink / 40.0;
-    eprintln!("W20 10 m/s turbulence: |z| at capture ≤ {worst_dz:.3} m, sink {worst_sink:?} m/s, |a| ≤ {worst_accel:.2} m/s²");
-    // σ_w = 1 m/s with L_w ≈ 10 m near the sea moves the aircraft vertically by
-    // several tenths of a m/s at capture (it may even be climbing): the capture
-    // criteria, not the autopilot, have to judge that. The mean stays on target.
-    assert!(worst_dz < 1.0, "height at capture off by {worst_dz}");
-    assert!(
-        worst_sink.0 > -1.0 && worst_sink.1 < 1.5,
-        "sink rates {worst_sink:?}"
-    );
-    eprintln!("mean sink rate {mean_sink:.3} m/s; |y| ≤ {worst_y:.2} m, in the last 100 m ≤ {worst_y_final:.2} m");
-    assert!(
-        worst_y_final < 2.0,
-        "|y| in the last 100 m up to {worst_y_final}"
-    );
-    assert!((mean_sink - 0.3).abs() < 0.15, "mean sink rate {mean_sink}");
+    let nf = n as f64;
+    st.mean_sink = sum_sink / nf;
+    st.sd_sink = (sum_sink2 / nf - st.mean_sink * st.mean_sink)
+        .max(0.0)
+        .sqrt();
+    st.frac_y_final_over_2 = n_y2 as f64 / nf;
+    st.frac_dz_over_1 = n_dz1 as f64 / nf;
+    st
+}
+
+/// The statements of the turbulent-approach test on `st` (empty: all hold).
+/// Per seed only physical bounds (`hard`); the rest is a statement about
+/// the distribution over the seeds, so another realisation of the same
+/// turbulence (a different normal sampler, more seeds) passes and a broken
+/// autopilot or a stronger turbulence does not.
+fn turbulence_failures(st: &TurbulenceStats) -> Vec<String> {
+    let mut v = st.hard.clone();
+    let frac = st.outside_band as f64 / st.seeds as f64;
+    if frac > MAX_FRACTION_OUTSIDE_BAND {
+        v.push(format!(
+            "{} of {} seeds ({frac:.3}) leave (20, 30) m/s (bound {MAX_FRACTION_OUTSIDE_BAND})",
+            st.outside_band, st.seeds
+        ));
+    }
+    // A gust may carry α to the C_L,max angle (0.130 rad) for an instant
+    // (the model holds C_L there); in at most 1 % of the seeds (measured
+    // over seeds 0–399: 0 with the polar draws, 1 with the ziggurat's, at
+    // 0.144 rad).
+    let frac_alpha = st.alpha_max_reached as f64 / st.seeds as f64;
+    if frac_alpha > 0.01 {
+        v.push(format!(
+            "α reached α_max in {} of {} seeds",
+            st.alpha_max_reached, st.seeds
+        ));
+    }
+    // The track is recovered before capture: |y| over the last 100 m above
+    // 2 m in at most 2 % of the seeds; the height at capture off by more than
+    // 1 m in at most 2 %.
+    if st.frac_y_final_over_2 > 0.02 {
+        v.push(format!(
+            "|y| > 2 m in the last 100 m: fraction {}",
+            st.frac_y_final_over_2
+        ));
+    }
+    if st.frac_dz_over_1 > 0.02 {
+        v.push(format!(
+            "|z| > 1 m at capture: fraction {}",
+            st.frac_dz_over_1
+        ));
+    }
+    // σ_w = 1 m/s with L_w ≈ 10 m near the sea moves the aircraft vertically
+    // by several tenths of a m/s at capture (it may even be climbing): the
+    // capture criteria, not the autopilot, have to judge that. The mean stays
+    // on the 0.3 m/s target, its spread below 0.5 m/s.
+    if (st.mean_sink - 0.3).abs() > 0.1 {
+        v.push(format!("mean sink rate {}", st.mean_sink));
+    }
+    if st.sd_sink > 0.5 {
+        v.push(format!("sink rate spread {}", st.sd_sink));
+    }
+    v
+}
+
+/// Approaches from 700 m in W20 10 m/s Dryden turbulence over 400 seeds
+/// (statements: [`turbulence_failures`]); then the same statements must
+/// fail for a broken speed hold (k_V 0.5 → 0.02 1/s) and for doubled
+/// turbulence (σ_w 1 → 2 m/s), 100 seeds each.
+#[test]
+fn approaches_in_turbulence_stay_stable_and_reach_the_capture_point() {
+    let ap = AutopilotConfig::default();
+    let st = turbulence_statistics(&ap, 1.0, 400);
+    eprintln!("W20 10 m/s turbulence, 400 seeds: {st:?}");
+    let failures = turbulence_failures(&st);
+    assert!(failures.is_empty(), "{failures:#?}");
+    let broken = AutopilotConfig {
+        k_v: 0.02,
+        ..ap.clone()
+    };
+    for (name, ap, scale) in [("k_V 0.02", &broken, 1.0), ("σ_w doubled", &ap, 2.0)] {
+        let st = turbulence_statistics(ap, scale, 100);
+        let f = turbulence_failures(&st);
+        eprintln!("{name}: {} statements fail: {f:?}", f.len());
+        assert!(
+            !f.is_empty(),
+            "{name} passes the turbulence statements: {st:?}"
+        );
+    }
 }
 
 #[test]

@@ -234,6 +234,179 @@ fn record_margins(r: &LandingRecord) -> [f64; 12] {
     m
 }
 
+/// One side of a comparison: its decision, capture instant and margins.
+struct Side<'a> {
+    name: &'a str,
+    decision: (i32, i32, bool),
+    capture_time: Option<f64>,
+    margins: [f64; 12],
+}
+
+impl<'a> Side<'a> {
+    fn of_land(r: &LandingRecord) -> Self {
+        Side {
+            name: "land",
+            decision: (
+                result_code(r),
+                first_failed_code(r.first_failed.as_deref()),
+                r.wave_off,
+            ),
+            capture_time: r.capture_time_s,
+            margins: record_margins(r),
+        }
+    }
+    fn of_coupled(c: &'a Coupled, name: &'a str) -> Self {
+        Side {
+            name,
+            decision: (c.result, c.first_failed, c.wave_off),
+            capture_time: (!c.wave_off && c.capture_time > 0.0).then_some(c.capture_time),
+            margins: c.margins,
+        }
+    }
+}
+
+/// How two runs of the same landing compare against the tolerance `tol`
+/// (in margin units) of their distance.
+#[derive(Debug, PartialEq)]
+enum Comparison {
+    /// The same capture instant (or both without one): every margin within
+    /// `tol` (`ratio` ≤ 1); the decisions equal, or different only where a
+    /// margin is within its tolerance of 0 (then on both sides of 0).
+    Same { ratio: f64, key: &'static str },
+    /// Different capture instants (one a grid step later, or a wave-off):
+    /// the margins are of different instants and not compared. Legitimate
+    /// only at a criterion's edge: at the earlier capture every criterion
+    /// held, and at that instant the other run failed one, i, so that run's
+    /// margin m_i ≥ 0 is within tol_i of the other's < 0: some capture
+    /// criterion's margin of the earlier capturer is ≤ its tolerance. `edge`
+    /// is min_i m_i / tol_i of that run (≤ 1 asserted).
+    CaptureMoved {
+        earlier: String,
+        edge: f64,
+        key: &'static str,
+    },
+}
+
+fn compare(a: &Side, b: &Side, tol: &[f64; 12]) -> Comparison {
+    let same_instant = match (a.capture_time, b.capture_time) {
+        (Some(x), Some(y)) => (x - y).abs() < 1e-9,
+        (None, None) => true,
+        _ => false,
+    };
+    if same_instant {
+        let (ratio, key) = worst_ratio(&a.margins, &b.margins, tol);
+        return Comparison::Same { ratio, key };
+    }
+    let first = match (a.capture_time, b.capture_time) {
+        (Some(x), Some(y)) if y < x => b,
+        (None, Some(_)) => b,
+        _ => a,
+    };
+    let (mut edge, mut key) = (f64::INFINITY, "");
+    for (i, c) in MARGIN_KEYS.iter().enumerate().take(8) {
+        let r = first.margins[i] / tol[i];
+        if r.is_nan() || r < edge {
+            edge = if r.is_nan() { f64::INFINITY } else { r };
+            key = c.key();
+        }
+    }
+    Comparison::CaptureMoved {
+        earlier: first.name.to_string(),
+        edge,
+        key,
+    }
+}
+
+/// The statements on a comparison (`what` names it in the messages): see
+/// [`Comparison`]. Returns whether the decisions differ (an edge case).
+fn check(what: &str, a: &Side, b: &Side, tol: &[f64; 12]) -> (bool, f64, &'static str) {
+    let flip = a.decision != b.decision;
+    match compare(a, b, tol) {
+        Comparison::Same { ratio, key } => {
+            assert!(
+                ratio <= 1.0,
+                "{what}: {key} differs by {ratio} of its derived tolerance"
+            );
+            if flip {
+                // a sign differs: only where both are within the tolerance
+                // of 0 (implied by ratio ≤ 1 when the criterion's margins
+                // straddle 0; asserted for the message)
+                let straddles = (0..12).any(|i| {
+                    (a.margins[i] >= 0.0) != (b.margins[i] >= 0.0)
+                        && a.margins[i].abs() <= tol[i]
+                        && b.margins[i].abs() <= tol[i]
+                });
+                assert!(
+                    straddles,
+                    "{what}: decisions {:?} vs {:?} differ, no margin within its tolerance of 0",
+                    a.decision, b.decision
+                );
+                println!(
+                    "{what}: EDGE CASE at the same capture instant: {:?} vs {:?}",
+                    a.decision, b.decision
+                );
+            }
+            (flip, ratio, key)
+        }
+        Comparison::CaptureMoved { earlier, edge, key } => {
+            println!(
+                "{what}: capture instants differ ({:?} vs {:?}), decisions {:?} vs {:?}; the earlier capture ({earlier}) is at {key}'s edge: margin {edge:.3} of its tolerance",
+                a.capture_time, b.capture_time, a.decision, b.decision
+            );
+            assert!(
+                edge <= 1.0,
+                "{what}: capture instants {:?} vs {:?} differ but the earlier capture ({earlier}) has every margin beyond its tolerance (smallest {key}: {edge})",
+                a.capture_time,
+                b.capture_time
+            );
+            (true, 0.0, key)
+        }
+    }
+}
+
+/// The decision statements on synthetic runs: a flip far from every
+/// criterion's edge fails, one at an edge passes (and is counted).
+#[test]
+fn a_decision_flip_is_accepted_only_at_a_criterion_edge() {
+    use std::panic::{catch_unwind, AssertUnwindSafe};
+    let tol = [0.01; 12];
+    let side = |decision, capture_time, margins| Side {
+        name: "x",
+        decision,
+        capture_time,
+        margins,
+    };
+    let fails =
+        |a: &Side, b: &Side| catch_unwind(AssertUnwindSafe(|| check("t", a, b, &tol))).is_err();
+    let captured = side((1, 0, false), Some(7.7), [0.5; 12]);
+    let mut m = [0.5; 12];
+    m[3] = -0.2;
+    let waved_off = side((2, 4, true), None, m);
+    // a capture with every margin 0.5 against a wave-off: not at an edge
+    assert!(fails(&captured, &waved_off));
+    assert!(fails(&waved_off, &captured));
+    // the capture's sink-rate margin within its tolerance of 0: an edge case
+    let mut m = [0.5; 12];
+    m[3] = 0.004;
+    let at_edge = side((1, 0, false), Some(7.7), m);
+    assert!(check("t", &at_edge, &waved_off, &tol).0);
+    // a capture one step later is compared with the earlier one's margins
+    let later = side((1, 0, false), Some(7.705), [0.5; 12]);
+    assert!(fails(&captured, &later));
+    assert!(check("t", &at_edge, &later, &tol).0);
+    // the same capture instant: margins within the tolerance; a flip only
+    // where a margin straddles 0 within it
+    let mut m = [0.5; 12];
+    m[8] = -0.003;
+    let stop_fails = side((2, 9, false), Some(7.7), m);
+    let mut m = [0.5; 12];
+    m[8] = 0.004;
+    let stop_holds = side((1, 0, false), Some(7.7), m);
+    assert!(check("t", &stop_holds, &stop_fails, &tol).0);
+    assert!(fails(&captured, &stop_fails));
+    assert!(!check("t", &captured, &captured, &tol).0);
+}
+
 #[test]
 fn coupled_landing_mode_is_the_landing_at_1_and_20_ms() {
     let cases: Vec<(&str, LandingInputs, Vec<u64>)> = vec![
@@ -256,6 +429,7 @@ fn coupled_landing_mode_is_the_landing_at_1_and_20_ms() {
     ];
     let (mut worst_land, mut worst_step) = ((0.0f64, ""), (0.0f64, ""));
     let mut failed = 0;
+    let mut edge_cases: Vec<String> = Vec::new();
     for (name, inp, seeds) in &cases {
         for &seed in seeds {
             let rec = land(inp, seed).unwrap();
@@ -279,24 +453,15 @@ fn coupled_landing_mode_is_the_landing_at_1_and_20_ms() {
                     c.result, c.first_failed, c.stop_x, c.capture_time, c.wave_off,
                     (c.stop_x - rec.stop_x_m).abs(), tol[0], tol[2], tol[3], tol[4], tol[5], tol[8]
                 );
-                assert_eq!(
-                    c.result,
-                    result_code(&rec),
-                    "{name} seed {seed} H {h}: result"
+                let (edge, ratio, key) = check(
+                    &format!("{name} seed {seed} H {h}"),
+                    &Side::of_land(&rec),
+                    &Side::of_coupled(c, "FMUs"),
+                    tol,
                 );
-                assert_eq!(
-                    c.first_failed,
-                    first_failed_code(rec.first_failed.as_deref()),
-                    "{name} seed {seed} H {h}: first_failed"
-                );
-                assert_eq!(
-                    c.wave_off, rec.wave_off,
-                    "{name} seed {seed} H {h}: wave_off"
-                );
-                assert!(
-                    ratio <= 1.0,
-                    "{name} seed {seed} H {h}: {key} differs by {ratio} of its derived tolerance"
-                );
+                if edge {
+                    edge_cases.push(format!("{name} seed {seed} H {h}"));
+                }
                 if ratio > worst_land.0 {
                     worst_land = (ratio, key);
                 }
@@ -304,24 +469,31 @@ fn coupled_landing_mode_is_the_landing_at_1_and_20_ms() {
             // 1 ms against 20 ms: within the sum of both tolerances (each is a
             // bound on the distance to the same landing)
             let (a, b) = (&runs[0], &runs[2]);
-            assert_eq!((a.result, a.first_failed), (b.result, b.first_failed));
             let both = sum(&tols[0], &tols[2]);
-            let (ratio, key) = worst_ratio(&a.margins, &b.margins, &both);
+            let (edge, ratio, key) = check(
+                &format!("{name} seed {seed}: 1 ms vs 20 ms"),
+                &Side::of_coupled(a, "FMUs at 1 ms"),
+                &Side::of_coupled(b, "FMUs at 20 ms"),
+                &both,
+            );
             println!(
                 "{name} seed {seed}: 1 ms vs 20 ms max |Δ margin| {:.2e}, |Δ stop| {:.2e} m, worst |Δ|/tolerance {ratio:.3} ({key})",
                 margin_diff(&a.margins, &b.margins),
                 (a.stop_x - b.stop_x).abs()
             );
-            assert!(
-                ratio <= 1.0,
-                "{name} seed {seed}: 1 ms vs 20 ms {key}: {ratio}"
-            );
+            if edge {
+                edge_cases.push(format!("{name} seed {seed}: 1 ms vs 20 ms"));
+            }
             if ratio > worst_step.0 {
                 worst_step = (ratio, key);
             }
         }
     }
     assert!(failed >= 1, "a failing landing among the cases");
+    println!(
+        "{} comparisons with different capture instants or decisions, each at a criterion's edge: {edge_cases:?}",
+        edge_cases.len()
+    );
     println!(
         "worst |Δ margin|/derived tolerance: vs land {:.3} ({}), 1 ms vs 20 ms {:.3} ({})",
         worst_land.0, worst_land.1, worst_step.0, worst_step.1

@@ -344,25 +344,40 @@ fn wave_off_stops_the_empty_carriage() {
     assert!(captured.wave_off_clearance_m.is_none());
 }
 
-/// Convergence of the coupling, over 20 seeds at Hs 2 and 4 m on the barge:
+/// Convergence of the coupling, over 100 seeds at Hs 2 and 4 m on the barge:
 /// the default (carriage every 50 ms with the deck and wind at mid-interval,
 /// 5 ms in the window, rtol 1e-4, deck nodes every 0.2 s) against (a) a fine
 /// coupling (0.5 ms window, 2 ms carriage, rtol 1e-10, deck synthesised at
 /// every evaluation) with the same aircraft steps and (b) the full reference
 /// (aircraft steps 2 ms too: the autopilot samples 10–20× faster, so the
 /// trajectory itself changes). Compared as a campaign sees them: per-seed
-/// results, and over the seeds captured by both the largest |Δ stop| and the
-/// mean *absolute* margin difference of every criterion. Bounds are the
-/// measured values (Hs 2 / Hs 4: flips 0 / 1 of 20 for both; max |Δ stop|
-/// 3 / 12 mm fine, 44 / 50 mm reference; largest mean |Δ margin| 0.08 fine
-/// (sink rate), 0.10 reference (dz)) with a little headroom.
+/// results (flips ≤ 3 of 100), and over the seeds captured by both: per seed
+/// |Δ stop| < 2 cm where (a) captures at the same instant (the criteria hold
+/// first at the same grid point); the 0.9-quantile of |Δ stop| below 1 cm
+/// (a) and 8 cm (b), its median below 3 mm (a) and 25 mm (b); the mean *absolute* margin difference of every
+/// criterion below 0.1 (a) and 0.12 (b). No per-seed maximum where the
+/// capture instant moved: a criterion that holds one window step earlier
+/// or later changes the relative speed at the capture and so the stop, by
+/// an amount that depends on the realisation (the ziggurat normals moved
+/// one seed's capture by 23.5 ms and its stop by 4.2 cm at Hs 2 m).
+///
+/// Measured (polar draws / ziggurat draws), Hs 2 / Hs 4: flips (a) 0 / 1
+/// and 0 / 0, (b) 0 / 1 and 0 / 1; same-instant max |Δ stop| (a) 9.7 / 1.8
+/// mm and 1.5 / 2.2 mm; 0.9-quantile (a) 2.2 / 4.8 mm and 4.3 / 6.6 mm, (b)
+/// 36.5 / 63.3 mm and 36.5 / 51.1 mm; max |Δ stop| (a) 9.7 / 11.7 mm and
+/// 42.2 / 24.1 mm, (b) 73.9 / 113.9 mm and 67.4 / 100.5 mm; median (a) 0.7 /
+/// 1.5 mm and 0.7 / 1.3 mm, (b) 13.4 / 15.6 mm and 16.3 / 15.5 mm. A carriage
+/// fed the deck and wind 2 spans before its step instead of at its midpoint
+/// (a deliberately broken hold) gives (a) medians 4.2 / 8.0 mm and
+/// 0.9-quantiles 9.7 / 18.6 mm, and fails.
 ///
 /// The bounds were measured on the parametric barge, which this test keeps
-/// (`BargeParametric`): on the BEM barge (issue 12) the Hs 4 full-reference
-/// max |Δ stop| is 79 mm over these seeds (bound 60 mm) — to be re-measured.
+/// (`BargeParametric`).
 #[test]
 fn coarse_coupling_converges_to_the_fine_reference() {
     use elektrail_offshore::Coupling;
+    const N: u64 = 100;
+    const Q: f64 = 0.9;
     for hs in [2.0, 4.0] {
         let mut sea = barge(hs);
         sea.response = PlatformPreset::BargeParametric.response();
@@ -376,11 +391,29 @@ fn coarse_coupling_converges_to_the_fine_reference() {
             dt_s: d.dt_s,
             ..Coupling::reference()
         };
-        let seeds = 0..20u64;
+        let seeds = 0..N;
         let a: Vec<_> = seeds.clone().map(|s| land(&coarse, s).unwrap()).collect();
-        for (name, c, max_flips, stop_tol, m_tol) in [
-            ("fine coupling", fine_coupling, 1, 0.02, 0.1),
-            ("full reference", Coupling::reference(), 1, 0.06, 0.12),
+        for (name, c, same_aircraft, max_flips, stop_tol, q_tol, median_tol, m_tol) in [
+            (
+                "fine coupling",
+                fine_coupling,
+                true,
+                3,
+                0.02,
+                0.01,
+                0.003,
+                0.1,
+            ),
+            (
+                "full reference",
+                Coupling::reference(),
+                false,
+                3,
+                0.08,
+                0.08,
+                0.025,
+                0.12,
+            ),
         ] {
             let fine = LandingInputs {
                 coupling: c,
@@ -394,20 +427,58 @@ fn coarse_coupling_converges_to_the_fine_reference() {
                 .count();
             assert!(
                 flips <= max_flips,
-                "Hs {hs} {name}: {flips}/20 results differ"
+                "Hs {hs} {name}: {flips}/{N} results differ"
             );
             let both: Vec<_> = a
                 .iter()
                 .zip(&b)
                 .filter(|(x, y)| x.capture_time_s.is_some() && y.capture_time_s.is_some())
                 .collect();
-            assert!(both.len() >= 10, "Hs {hs}: {} captured by both", both.len());
+            assert!(
+                both.len() as u64 >= N / 2,
+                "Hs {hs}: {} captured by both",
+                both.len()
+            );
             let n = both.len() as f64;
-            let d_stop = both
-                .iter()
-                .map(|(x, y)| (x.stop_x_m - y.stop_x_m).abs())
-                .fold(0.0, f64::max);
-            assert!(d_stop < stop_tol, "Hs {hs} {name}: max |Δ stop| {d_stop} m");
+            // Per seed only where both capture at the same instant (|Δt|
+            // below half the default's window step): the stop within
+            // `stop_tol`. Where the capture instant moved (a criterion held
+            // a window step earlier or later: the relative speed at the
+            // capture, and so the stop, changes by what the aircraft and
+            // the carriage did in that step) over the seeds: the
+            // `Q`-quantile of |Δ stop| below `stop_tol`. Holds for any
+            // realisation of the noise and turbulence; a wrong coupling
+            // (a stale deck, a wrong window step) moves all of them.
+            let mut ds_all = Vec::new();
+            let (mut d_same, mut n_same) = (0.0f64, 0);
+            for (x, y) in &both {
+                let dt = (x.capture_time_s.unwrap() - y.capture_time_s.unwrap()).abs();
+                let ds = (x.stop_x_m - y.stop_x_m).abs();
+                ds_all.push(ds);
+                if same_aircraft && dt < 1e-6 {
+                    n_same += 1;
+                    d_same = d_same.max(ds);
+                    assert!(
+                        ds < stop_tol,
+                        "Hs {hs} {name} seed {}: |Δ stop| {ds} m at the same capture instant",
+                        x.seed
+                    );
+                }
+            }
+            ds_all.sort_by(f64::total_cmp);
+            let q = ds_all[((Q * n) as usize).min(ds_all.len() - 1)];
+            println!(
+                "Hs {hs} {name}: {flips}/{N} flips; {} captured by both, {n_same} at the same instant (max |Δ stop| {d_same:.4} m); |Δ stop| quantile {Q}: {q:.4} m, median {:.4} m, max {:.4} m",
+                both.len(),
+                ds_all[ds_all.len() / 2],
+                ds_all[ds_all.len() - 1]
+            );
+            let median = ds_all[ds_all.len() / 2];
+            assert!(q < q_tol, "Hs {hs} {name}: |Δ stop| quantile {Q} {q} m");
+            assert!(
+                median < median_tol,
+                "Hs {hs} {name}: median |Δ stop| {median} m"
+            );
             for k in a[0].margins.keys() {
                 let dm = both
                     .iter()

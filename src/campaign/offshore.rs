@@ -26,8 +26,9 @@ pub const WIND_CRITERION: &str = "w20_m_s";
 /// ground speed at the approach airspeed, so the aircraft model refuses it
 /// (an input error for a single `elektrail land`, exit 2). In a campaign it
 /// is a failed sample, not an error that ends the campaign: near the
-/// operational W₂₀ limit a gust at the start does this (default campaign,
-/// sample 66062: W₂₀ 14.9 m/s, 24.5 m/s at the aircraft).
+/// operational W₂₀ limit a gust at the start does this (default campaign
+/// with the polar normals, sample 66062: W₂₀ 14.9 m/s, 24.5 m/s at the
+/// aircraft).
 pub const APPROACH_WIND: &str = "approach_wind";
 
 /// The campaign's name for a take-off sample the aircraft model refuses
@@ -437,16 +438,40 @@ mod tests {
         }
     }
 
-    /// A gust at the approach start that the aircraft model refuses (the
-    /// default campaign's sample 66062) is a failed sample named
-    /// `approach_wind`, not an error ending the campaign; `elektrail land`
-    /// refuses the same inputs as an input error.
+    /// A gust at the approach start that the aircraft model refuses is a
+    /// failed sample named `approach_wind`, not an error ending the
+    /// campaign; `elektrail land` refuses the same inputs as an input error.
+    /// Which sample it is depends on the realisation of the turbulence (the
+    /// default campaign's sample 66062, W₂₀ 14.9 m/s, with the polar normals;
+    /// 53196, 13.9 m/s, with the ziggurat's), so the test takes the first
+    /// refused one among the default campaign's windiest landings within
+    /// the W₂₀ limit (a statement about the distribution: near the limit
+    /// some gust at the start is refused).
     #[test]
     fn a_refused_approach_is_a_failed_sample() {
         let s = Scenario::default_scenario();
         let plan = crate::campaign::Plan::new(&s);
         let ev = OffshoreEvaluator::new(&s).unwrap();
-        let (c, smp) = (plan.condition_of(66062), plan.sample(66062));
+        let mut windy: Vec<(f64, u64)> = (0..plan.n_samples())
+            .filter(|&i| plan.condition_of(i).operation == Operation::Landing)
+            .map(|i| (plan.sample(i).w20_m_s.abs(), i))
+            .filter(|&(w, _)| w <= s.max_w20_m_s)
+            .collect();
+        windy.sort_by(|a, b| b.0.total_cmp(&a.0));
+        const WINDIEST: usize = 400;
+        let i = windy
+            .iter()
+            .take(WINDIEST)
+            .map(|&(_, i)| i)
+            .find(|&i| {
+                matches!(ev.record(plan.condition_of(i), &plan.sample(i)),
+                    Err(OffshoreError::Refused(ref a)) if a.field == "mean_wind")
+            })
+            .unwrap_or_else(|| {
+                panic!("no refused approach among the {WINDIEST} windiest landings")
+            });
+        let (c, smp) = (plan.condition_of(i), plan.sample(i));
+        println!("sample {i}: W20 {} m/s refused", smp.w20_m_s);
         let e = ev.record(c, &smp).unwrap_err();
         assert!(
             matches!(&e, OffshoreError::Refused(a) if a.field == "mean_wind"),

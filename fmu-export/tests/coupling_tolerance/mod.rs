@@ -173,6 +173,17 @@ pub fn derived_tolerance(c: &Changes, rec: &LandingRecord) -> [f64; 12] {
     let vert_rate = late * 2.0 * (w_v * dz_f + dv_f);
     let w_yaw = ia.yaw.bandwidth_rad_s;
     let yaw = late * gain(w_yaw) * c.j_yaw * acc(w_yaw);
+    // the along-track motor tracker (ω_t, ζ_t): a late sample's command is
+    // off by m (ω_t² J_x + 2 ζ_t ω_t J_vx) for ≤ H (the clamp at F_m, F_br
+    // only lowers it), the carriage's speed by ≤ H a_e and position by
+    // ≤ ½ H² a_e; the closed loop then carries a speed error Δv₀ with
+    // |v| ≤ Δv₀ e^{−ζ ω t} / √(1 − ζ²) and |x| ≤ Δv₀ / ω_d, ω_d = ω √(1 − ζ²)
+    let tr = elektrail_offshore::sync::Tracker::default();
+    let (w_t, z_t) = (tr.omega, tr.zeta);
+    let sq = (1.0 - z_t * z_t).sqrt();
+    let a_e = w_t * w_t * c.j_pos[0] + 2.0 * z_t * w_t * c.j_vel[0];
+    let track_vel = late * h * a_e / sq * acc(z_t * w_t);
+    let track_pos = late * (0.5 * h * h * a_e + h * a_e / (w_t * sq)) * acc(z_t * w_t);
     // (iii)
     let sea = rec.inputs.sea.as_ref().expect("a sea");
     let lever = sea.rail.x_m.abs() + rec.rail_length_m + sea.rail.z_m.abs();
@@ -180,11 +191,12 @@ pub fn derived_tolerance(c: &Changes, rec: &LandingRecord) -> [f64; 12] {
     let tau_e = (h - 0.5 * cp.dt_window_s).max(0.0);
     let car_pos = 0.5 * jerk * tau_e * c.t_fine * c.t_fine;
     let car_vel = jerk * tau_e * c.t_fine;
-    let dv_x = c.dv[0] + car_vel;
-    let capture =
-        |m: f64| (1.0 - m).max(0.0) * 2.0 * dv_x / rec.v_sync_m_s + car_pos / rec.rail_length_m;
+    let dv_x = c.dv[0] + car_vel + track_vel;
+    let capture = |m: f64| {
+        (1.0 - m).max(0.0) * 2.0 * dv_x / rec.v_sync_m_s + (car_pos + track_pos) / rec.rail_length_m
+    };
     let mut t = [
-        (e_pos(0) + car_pos) / tol.dx_m,
+        (e_pos(0) + car_pos + track_pos) / tol.dx_m,
         (e_pos(1) + lat) / tol.dy_m,
         dv_x / tol.dvx_m_s,
         (c.dv[2] + vert_rate) / tol.sink_rate_m_s,

@@ -1,0 +1,70 @@
+//! Per-seed landing records of the realisation/accuracy evidence cases
+//! (docs/offshore-landing.md, "Speed"): one JSON line per seed with the
+//! result, first failure, the capture (or best-in-window) quantities, the
+//! stop and every margin, for comparing two builds with
+//! `scripts/compare-seed-records.py`.
+//!
+//! `cargo run --release -p elektrail-offshore --example seed_records -- CASE N > out.jsonl`
+//! with CASE one of `barge_hs2`, `barge_hs4`, `semisub_windy` (Hs 2 m, Tp 8 s,
+//! W20 8 m/s headwind, Dryden), seeds 0 … N−1 (the bench's scenarios, rail
+//! point (0, 0, 5) m).
+use elektrail_aircraft::{DrydenConfig, WindConfig};
+use elektrail_offshore::{land, LandingInputs};
+use wave_motion::{PlatformMotionConfig, PlatformPreset};
+
+fn sea(hs: f64, p: PlatformPreset) -> PlatformMotionConfig {
+    let mut s = PlatformMotionConfig::preset(hs, 8.0, p, 0).unwrap();
+    s.rail.x_m = 0.0;
+    s.rail.z_m = 5.0;
+    s
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let case = args.get(1).map(String::as_str).unwrap_or("barge_hs2");
+    let n: u64 = args.get(2).and_then(|v| v.parse().ok()).unwrap_or(500);
+    let inp = match case {
+        "barge_hs2" => LandingInputs {
+            sea: Some(sea(2.0, PlatformPreset::Barge)),
+            ..LandingInputs::default()
+        },
+        "barge_hs4" => LandingInputs {
+            sea: Some(sea(4.0, PlatformPreset::Barge)),
+            ..LandingInputs::default()
+        },
+        "semisub_windy" => LandingInputs {
+            sea: Some(sea(2.0, PlatformPreset::SemiSub)),
+            wind: WindConfig {
+                turbulence: Some(DrydenConfig::default()),
+                ..WindConfig::steady(8.0, 0.0)
+            },
+            ..LandingInputs::default()
+        },
+        other => {
+            eprintln!("unknown case {other}: barge_hs2, barge_hs4 or semisub_windy");
+            std::process::exit(2);
+        }
+    };
+    for s in 0..n {
+        let r = land(&inp, s).unwrap();
+        let rel = r.at_capture.unwrap_or(r.best_in_window);
+        let q = serde_json::json!({
+            "seed": s,
+            "success": r.result == elektrail_offshore::Outcome::Success,
+            "first_failed": r.first_failed,
+            "captured": r.capture_time_s.is_some(),
+            "capture_time_s": r.capture_time_s,
+            "dx_m": rel.dx_m,
+            "dy_m": rel.dy_m,
+            "dvx_m_s": rel.dvx_m_s,
+            "sink_rate_m_s": rel.sink_rate_m_s,
+            "dz_m": rel.dz_m,
+            "dyaw_rad": rel.dyaw_rad,
+            "dpitch_rad": rel.dpitch_rad,
+            "droll_rad": rel.droll_rad,
+            "stop_x_m": r.stop_x_m,
+            "margins": r.margins.iter().map(|(k, v)| (k.clone(), if v.is_finite() { *v } else { -1e300 })).collect::<std::collections::BTreeMap<_, _>>(),
+        });
+        println!("{q}");
+    }
+}
