@@ -478,7 +478,18 @@ impl PhasorSynth {
             "anchor_interval >= 1",
             anchor_interval >= 1,
         )?;
-        let n = omega.len();
+        // trailing components without a coefficient in any output (e.g. above
+        // an RAO table's last frequency) are left out, whole lanes' worth at a
+        // time: every kept component keeps its lane and its place in the
+        // summation, and the ones left out only ever added ±0, so the outputs
+        // are the same bit for bit
+        let used = outputs
+            .iter()
+            .filter_map(|o| o.iter().rposition(|c| c.re != 0.0 || c.im != 0.0))
+            .max()
+            .map_or(0, |i| i + 1);
+        let n = used.div_ceil(LANES).saturating_mul(LANES).min(omega.len());
+        let (omega, phase) = (&omega[..n], &phase[..n.min(phase.len())]);
         let padded = n.div_ceil(LANES) * LANES;
         let pad = |v: &[f64]| {
             let mut p = v.to_vec();

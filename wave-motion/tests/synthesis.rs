@@ -240,12 +240,22 @@ const GOLDEN: [u64; 3] = [
 
 /// The rigid-motion series (no elevation, no rail) is the full series'
 /// motion bit for bit, across re-anchoring, for a sea that moves all DOFs.
+/// The semisub's BEM tables end at 3 rad/s inside the band (4.7 rad/s): the
+/// rigid series leaves the components above out of its phasor sums (no
+/// output needs them), the full one keeps them for the elevation.
 #[test]
 fn rigid_series_is_the_series_motion_bit_for_bit() {
     let mut cfg = PlatformMotionConfig::preset(3.0, 8.0, PlatformPreset::SemiSub, 5).unwrap();
     cfg.sea.mean_direction_rad = 0.7;
     cfg.synthesis.anchor_interval = 7;
     let m = PlatformMotion::new(cfg).unwrap();
+    let above = m
+        .wave_field()
+        .components()
+        .iter()
+        .filter(|c| c.omega > 3.0)
+        .count();
+    assert!(above >= 8, "components above the tables: {above}");
     let (mut full, mut rigid) = (
         m.series(12.5, 0.2).unwrap(),
         m.rigid_series(12.5, 0.2).unwrap(),
