@@ -284,6 +284,19 @@ pub(crate) fn fly<S: RigidMotionSource>(
         if steps > max_steps || t > c.t_max_s {
             break;
         }
+        // the bound of the work whatever the schedule does (validate refuses
+        // a coupling whose schedule asks for more: Coupling::landing_steps)
+        if steps as f64 > crate::scenario::MAX_COUPLING_STEPS + 10.0 {
+            return Err(OffshoreError::input(
+                "coupling.t_max_s",
+                format!(
+                    "{steps} steps at t = {} s (step now {} s)",
+                    crate::error::Shown(t),
+                    crate::error::Shown(ctl.step_size())
+                ),
+                "<= 1e6 steps (bound of the work: coarsen a step or shorten t_max_s)",
+            ));
+        }
         let h = ctl.step_size();
         let t1 = t + h;
         let attached = ctl.attached();

@@ -870,7 +870,7 @@ impl<S: RigidMotionSource> LandingController<S> {
                         let cfg = run_config(p, x_br_i, v_sync.clamp(5.0, 40.0), ode_tol);
                         plan_stroke(&cfg, hw)
                     };
-                    if self.plan.is_none() && -xm.x / vm.x < 2.0 {
+                    if self.plan.is_none() && -xm.x / vm.x < crate::scenario::PLAN_LEAD_S {
                         // first plan: v_sync = the measured ground speed
                         match plan_for(vm.x) {
                             Ok(pl) => self.plan = Some(pl),

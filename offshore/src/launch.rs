@@ -129,6 +129,7 @@ impl LaunchInputs {
             self.rail_length_m,
             self.x_br_i,
             &self.coupling,
+            &self.coupling.launch_steps(),
             self.sea.as_ref(),
         )
     }
@@ -242,7 +243,7 @@ fn simulate(
     run.carry_step = true;
     let mut trace = Vec::new();
     let mut t = 0.0f64;
-    let h_rail = c.dt_window_s.max(c.dt_rail_s.min(0.01));
+    let h_rail = c.launch_rail_step();
     let mut ac: Option<Aircraft> = None;
     let mut release: Option<(f64, AircraftState, f64, f64)> = None; // t, state, pitch, rate
     let (mut peak_uav, mut peak_car) = (0.0f64, 0.0f64);
@@ -254,6 +255,7 @@ fn simulate(
     let mut t_clear_sea = None;
     let z_msl =
         crate::landing::origin_height_m(&inp.wind, inp.sea.as_ref(), inp.interface.height_m);
+    // the bound LaunchInputs::validate checks (Coupling::launch_steps)
     let max_steps = (c.t_max_s / h_rail) as usize + 10;
     for _ in 0..max_steps {
         let carriage_done = run.is_finished();

@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use wave_motion::PlatformMotionConfig;
 
 use crate::criteria::Tolerances;
-use crate::error::{check, OffshoreError};
+use crate::error::{check, OffshoreError, Shown};
 use crate::interface::InterfaceConfig;
 
 /// The final approach: aircraft, autopilot, where it starts, how it is dispersed.
@@ -218,26 +218,106 @@ impl Coupling {
             600.0,
             false,
             "[1, 600] s",
-        )?;
-        // the steps a landing may take, and so its time and trace rows
-        // (≈ 140 B each): bounded now that inputs can come from a file
-        // (review 5, F1; [`MAX_COUPLING_STEPS`])
-        check(
-            "coupling.t_max_s",
-            self.t_max_s,
-            1.0,
-            MAX_COUPLING_STEPS * self.min_step(),
-            false,
-            "t_max_s / min(dt_approach_s, dt_s, dt_window_s, dt_rail_s) <= 1e6 steps",
         )
     }
 }
 
-/// Most coupling steps a landing or take-off may be set up for,
-/// [`Coupling::max_steps`] = `t_max_s` over the smallest of its steps.
+/// Time to go at which a landing first plans the release [s]: the approach
+/// step `dt_approach_s` ends there, `dt_s` begins (the controller's rule).
+pub const PLAN_LEAD_S: f64 = 2.0;
+
+/// Longest span bounded for the planned steps `dt_s` of a landing, from the
+/// first plan to the fine window steps [s]: [`PLAN_LEAD_S`] + 2 s (assumed
+/// margin; measured 1.64–1.92 s in calm, barge Hs 2/4, semisub windy
+/// turbulent, spar, tether and wave-off landings).
+pub const PLANNED_SPAN_S: f64 = PLAN_LEAD_S + 2.0;
+
+/// Margin on the span of a landing's fine window steps `dt_window_s` [s]
+/// beyond `dt_rail_s` + `t_sync` (assumed; measured 0.229–0.244 s in all,
+/// for 0.25 s of dt_rail + t_sync at the defaults).
+pub const FINE_SPAN_MARGIN_S: f64 = 1.0;
+
+/// One kind of step in a schedule's bound: `steps` = ⌈`span_s` / `dt_s`⌉.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepPart {
+    /// The coupling field(s) of the step, e.g. `dt_window_s`.
+    pub step: &'static str,
+    /// The step [s].
+    pub dt_s: f64,
+    /// The longest time spent at it [s].
+    pub span_s: f64,
+}
+
+impl StepPart {
+    /// Steps of this kind [-].
+    pub fn steps(&self) -> f64 {
+        (self.span_s / self.dt_s).ceil()
+    }
+}
+
+/// An upper bound of the coupling steps a landing or take-off is set up
+/// for ([`Coupling::landing_steps`], [`Coupling::launch_steps`]): the sum of
+/// its parts, or `cap` if lower.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StepBound {
+    pub parts: Vec<StepPart>,
+    /// `t_max_s` over the smallest step + 2 [-]: a bound of every schedule
+    /// (each step is at least the smallest but the two a window's end may
+    /// shorten), the bound before the schedule was counted; lower than the
+    /// parts' sum when every step is about as small.
+    pub cap: f64,
+}
+
+impl StepBound {
+    /// The bound [-].
+    pub fn total(&self) -> f64 {
+        self.parts
+            .iter()
+            .map(StepPart::steps)
+            .sum::<f64>()
+            .min(self.cap)
+    }
+
+    /// `1.2e6 steps of dt_approach_s = 1e-4 s over 120 s + …` (for messages).
+    pub fn describe(&self) -> String {
+        let parts: Vec<String> = self
+            .parts
+            .iter()
+            .map(|p| {
+                format!(
+                    "{} steps of {} = {} s over {} s",
+                    Shown(p.steps()),
+                    p.step,
+                    Shown(p.dt_s),
+                    Shown(p.span_s)
+                )
+            })
+            .collect();
+        format!("{} steps ({})", Shown(self.total()), parts.join(" + "))
+    }
+
+    /// Refuse a bound above [`MAX_COUPLING_STEPS`], naming the steps.
+    pub fn check(&self) -> Result<(), OffshoreError> {
+        let n = self.total();
+        if n.is_nan() || n > MAX_COUPLING_STEPS {
+            return Err(OffshoreError::input(
+                "coupling.t_max_s",
+                self.describe(),
+                "<= 1e6 steps (bound of the work: coarsen the step of the largest part or shorten t_max_s)",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Most coupling steps a landing or take-off may be set up for
+/// ([`Coupling::landing_steps`], [`Coupling::launch_steps`]: what the
+/// schedule does, each kind of step over the longest time it can last).
 /// Assumed bound of the work (review 5, F1): about 4× the fine reference
-/// ([`Coupling::reference`]: 120 s / 0.5 ms = 240 000); a trace has one row
-/// per step, so it also bounds a trace to 10⁶ rows. Measured at the bound
+/// counted as `t_max_s` over its smallest step (120 s / 0.5 ms = 240 000);
+/// a trace has one row per step, so it also bounds a trace to 10⁶ rows. A
+/// landing whose steps exceed it anyway (a schedule beyond the bound's
+/// spans) stops with this error at run time. Measured at the bound
 /// (a 2400 m approach, every step 0.1 ms, `t_max_s` 100: 972 491 steps):
 /// `land --inputs` 2.6 s and 7 MB RSS, with `--out` 8.6 s, 136 MB RSS and a
 /// 212 MB CSV (wall clock on the shared 2-core machine).
@@ -254,37 +334,112 @@ pub const MAX_COUPLING_STEPS: f64 = 1e6;
 pub const MAX_DECK_COMPONENT_SAMPLES: f64 = 1e10;
 
 impl Coupling {
-    /// Upper bound of the number of coupling steps [-]: `t_max_s` over the
-    /// smallest of `dt_approach_s`, `dt_s`, `dt_window_s`, `dt_rail_s`.
-    pub fn max_steps(&self) -> f64 {
-        self.t_max_s / self.min_step()
+    /// Upper bound of a landing's coupling steps with a synchronisation
+    /// window of `t_sync_s` [s], by what its schedule ([`Self::step_at`])
+    /// does: the approach (`dt_approach_s`, until the first plan) and the
+    /// rail after the window (`dt_rail_s`) are disjoint spans within
+    /// `t_max_s`, at the smaller of the two steps; the planned steps `dt_s`
+    /// over [`PLANNED_SPAN_S`]; the fine steps `dt_window_s` over
+    /// `dt_rail_s` + `t_sync_s` + [`FINE_SPAN_MARGIN_S`]; each span within
+    /// `t_max_s`; `t_max_s` over the smallest step + 2 if lower. (Was `t_max_s` over the smallest step alone, which refused
+    /// legitimate fine-window runs: 1e-4 s window steps at `t_max_s` 120 s;
+    /// kept as the cap, so nothing accepted before is refused now.)
+    pub fn landing_steps(&self, t_sync_s: f64) -> StepBound {
+        let (approach, rail) = (self.dt_approach_s, self.dt_rail_s);
+        let outer = if approach <= rail {
+            "dt_approach_s (≤ dt_rail_s)"
+        } else {
+            "dt_rail_s (< dt_approach_s)"
+        };
+        let t = self.t_max_s;
+        StepBound {
+            parts: vec![
+                StepPart {
+                    step: outer,
+                    dt_s: approach.min(rail),
+                    span_s: t,
+                },
+                StepPart {
+                    step: "dt_s",
+                    dt_s: self.dt_s,
+                    span_s: PLANNED_SPAN_S.min(t),
+                },
+                StepPart {
+                    step: "dt_window_s",
+                    dt_s: self.dt_window_s,
+                    span_s: (rail + t_sync_s + FINE_SPAN_MARGIN_S).min(t),
+                },
+            ],
+            cap: self.smallest_step_bound(),
+        }
     }
 
-    /// The smallest of `dt_approach_s`, `dt_s`, `dt_window_s`, `dt_rail_s` [s].
-    pub fn min_step(&self) -> f64 {
-        self.dt_approach_s
+    /// `t_max_s` over the smallest step + 2 (see [`StepBound::cap`]).
+    fn smallest_step_bound(&self) -> f64 {
+        self.smallest_step_count().ceil() + 2.0
+    }
+
+    /// `t_max_s` over the smallest of `dt_approach_s`, `dt_s`,
+    /// `dt_window_s`, `dt_rail_s` [-].
+    pub fn smallest_step_count(&self) -> f64 {
+        let min = self
+            .dt_approach_s
             .min(self.dt_s)
             .min(self.dt_window_s)
-            .min(self.dt_rail_s)
+            .min(self.dt_rail_s);
+        self.t_max_s / min
+    }
+
+    /// The step of a take-off's loop on the rail [s]: `dt_window_s`, or
+    /// `dt_rail_s` up to 10 ms when longer (`dt_s` while the aircraft flies).
+    pub fn launch_rail_step(&self) -> f64 {
+        self.dt_window_s.max(self.dt_rail_s.min(0.01))
+    }
+
+    /// Upper bound of a take-off's coupling steps: its loop's own count,
+    /// `t_max_s` over [`Self::launch_rail_step`] + 10 (`dt_s`, while the
+    /// aircraft flies, counts against the same loop), or `t_max_s` over the
+    /// smallest step + 2 if lower.
+    pub fn launch_steps(&self) -> StepBound {
+        let h = self.launch_rail_step();
+        StepBound {
+            parts: vec![StepPart {
+                step: "max(dt_window_s, min(dt_rail_s, 0.01 s)), the loop's count + 10",
+                dt_s: h,
+                span_s: self.t_max_s + 10.0 * h,
+            }],
+            cap: self.smallest_step_bound(),
+        }
     }
 
     /// Upper bound of the deck-motion samples [-]: the nodes
-    /// `t_max_s / deck_node_s`, or one per step ([`Self::max_steps`]) when
-    /// `deck_node_s` = 0 (synthesis at every step).
+    /// `t_max_s / deck_node_s`, or when `deck_node_s` = 0 (synthesis where
+    /// sampled) one per step of the smallest step over `t_max_s`
+    /// ([`Self::smallest_step_count`]; not the schedule's count of
+    /// [`Self::landing_steps`]: the deck is sampled several times per step,
+    /// and a 5000 m approach of 600 s with 100 000 components at full rate,
+    /// 1.5·10⁹ component samples by the schedule's count, took 15 s of CPU).
     pub fn max_deck_samples(&self) -> f64 {
         if self.deck_node_s > 0.0 {
             self.t_max_s / self.deck_node_s
         } else {
-            self.max_steps()
+            self.smallest_step_count()
         }
     }
 
-    /// The bound of the deck's work (review 5, F1; the steps are bounded by
-    /// [`Self::validate`]): every value can be in its range while together
-    /// they ask for hours and gigabytes. Checked after [`Self::validate`] by [`LandingInputs::validate`] and
-    /// [`crate::LaunchInputs::validate`], with the sea's number of wave
-    /// components (`None` = fixed ground, no synthesis).
-    pub fn validate_work(&self, n_components: Option<usize>) -> Result<(), OffshoreError> {
+    /// The bound of the work (review 5, F1): every value can be in its range
+    /// while together they ask for hours and gigabytes. The operation's
+    /// steps (`steps`, [`StepBound::check`]), the deck nodes, the wave
+    /// components × deck samples. Checked after [`Self::validate`] by
+    /// [`LandingInputs::validate`] and [`crate::LaunchInputs::validate`], with
+    /// the sea's number of wave components (`None` = fixed ground, no
+    /// synthesis).
+    pub fn validate_work(
+        &self,
+        steps: &StepBound,
+        n_components: Option<usize>,
+    ) -> Result<(), OffshoreError> {
+        steps.check()?;
         let samples = self.max_deck_samples();
         if samples.is_nan() || samples > MAX_COUPLING_STEPS {
             return Err(OffshoreError::input(
@@ -476,6 +631,7 @@ impl LandingInputs {
             self.rail_length_m,
             self.x_br_i,
             &self.coupling,
+            &self.coupling.landing_steps(self.params.t_sync),
             self.sea.as_ref(),
         )
     }
@@ -489,6 +645,7 @@ pub(crate) fn check_rail_and_coupling(
     rail_length_m: Option<f64>,
     x_br_i: Option<f64>,
     coupling: &Coupling,
+    steps: &StepBound,
     sea: Option<&PlatformMotionConfig>,
 ) -> Result<(), OffshoreError> {
     if let Some(l) = rail_length_m {
@@ -506,7 +663,7 @@ pub(crate) fn check_rail_and_coupling(
         )?;
     }
     coupling.validate()?;
-    coupling.validate_work(sea.map(|s| s.synthesis.n_components))
+    coupling.validate_work(steps, sea.map(|s| s.synthesis.n_components))
 }
 
 /// The sea configuration's numbers that the landing relies on.
@@ -646,13 +803,18 @@ mod tests {
             ..Coupling::default()
         };
         // each value is in its range, together 6e7 steps
-        assert_eq!(field_of(fine.validate().unwrap_err()), "coupling.t_max_s");
+        fine.validate().unwrap();
+        let steps = fine.landing_steps(0.2);
+        assert_eq!(steps.total(), 6e7 + 2.0);
+        assert_eq!(
+            field_of(fine.validate_work(&steps, None).unwrap_err()),
+            "coupling.t_max_s"
+        );
         let mut i = LandingInputs {
             sea: Some(barge_parametric()),
             coupling: fine,
             ..LandingInputs::default()
         };
-        assert!((fine.max_steps() - 6e7).abs() < 1.0);
         assert_eq!(field_of(i.validate().unwrap_err()), "coupling.t_max_s");
         // dt_rail_s alone is enough to ask for the steps
         i.coupling = Coupling {
@@ -670,6 +832,8 @@ mod tests {
             "coupling.t_max_s / coupling.deck_node_s"
         );
         // full-rate deck, 100 000 components, 600 s: 1.2e10 component samples
+        // (the deck's work counts the smallest step over t_max_s, not the
+        // schedule: deck600far in the docs)
         let mut sea = barge_parametric();
         sea.synthesis.n_components = 100_000;
         i.sea = Some(sea.clone());
@@ -681,6 +845,7 @@ mod tests {
         assert!(field_of(i.validate().unwrap_err()).starts_with("sea.synthesis.n_components"));
         // ... the same at 120 s (2.4e9, 2.7 s) and every coupling the code uses pass
         i.coupling.t_max_s = 120.0;
+        assert_eq!(i.coupling.landing_steps(0.2).total(), 3000.0 + 200.0 + 250.0);
         i.validate().unwrap();
         for c in [Coupling::default(), Coupling::reference()] {
             let i = LandingInputs {
@@ -807,6 +972,83 @@ mod tests {
             p.heave.as_mut().unwrap().static_gain = v;
             let e = shown(crate::land(&i, 1).unwrap_err());
             assert!(e.contains(&format!("static_gain = {text}: allowed")), "{e}");
+        }
+    }
+
+    /// Harden (issue 13 leftovers): the step bound counts what the schedule
+    /// does. Fine window steps of 1e-4 s at t_max_s 120 s were refused
+    /// (120 s / 1e-4 s = 1.2e6 > 1e6) though the window lasts 0.2 s: now
+    /// 3000 approach/rail + 200 planned + 12 500 fine steps. A take-off with
+    /// fine window steps likewise (its loop steps 10 ms on the rail). The
+    /// message names each kind of step, its step and span, and the total.
+    #[test]
+    fn the_step_bound_counts_the_schedule() {
+        let c = Coupling {
+            dt_window_s: 1e-4,
+            ..Coupling::default()
+        };
+        let b = c.landing_steps(0.2);
+        assert_eq!(b.total(), 3000.0 + 200.0 + 12_500.0);
+        LandingInputs {
+            sea: Some(barge_parametric()),
+            coupling: c,
+            ..LandingInputs::default()
+        }
+        .validate()
+        .unwrap();
+        crate::LaunchInputs {
+            coupling: c,
+            ..crate::LaunchInputs::default()
+        }
+        .validate()
+        .unwrap();
+        assert_eq!(c.launch_steps().total(), 12_010.0);
+        // every step 1e-4 s: the approach alone is 1.2e6 steps, refused and said
+        let all = Coupling {
+            dt_approach_s: 1e-4,
+            dt_s: 1e-4,
+            dt_window_s: 1e-4,
+            dt_rail_s: 1e-4,
+            ..Coupling::default()
+        };
+        let e = LandingInputs {
+            coupling: all,
+            ..LandingInputs::default()
+        }
+        .validate()
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("`coupling.t_max_s` = 120000")
+                && e.contains("steps of dt_approach_s (≤ dt_rail_s) = 0.0001 s over 120 s")
+                && e.contains("40000 steps of dt_s = 0.0001 s over 4 s")
+                && e.contains("12001 steps of dt_window_s = 0.0001 s over 1.2001 s")
+                && e.contains("<= 1e6 steps"),
+            "{e}"
+        );
+        // the bound is an upper bound of what a landing does: the steps of
+        // real landings (calm, barge Hs 2) stay below it
+        for sea in [None, Some(barge_parametric())] {
+            let i = LandingInputs {
+                sea,
+                ..LandingInputs::default()
+            };
+            let (_, trace) = crate::land_with_trace(&i, 3).unwrap();
+            let b = i.coupling.landing_steps(i.params.t_sync);
+            assert!(
+                (trace.len() as f64) < b.total(),
+                "{} {}",
+                trace.len(),
+                b.total()
+            );
+            for part in &b.parts {
+                // each kind of step: its rows within its part
+                let n = trace
+                    .windows(2)
+                    .filter(|w| ((w[1].t_s - w[0].t_s) - part.dt_s).abs() < 1e-9)
+                    .count() as f64;
+                assert!(n <= part.steps(), "{}: {n} > {}", part.step, part.steps());
+            }
         }
     }
 }
