@@ -390,7 +390,22 @@ mod tests {
         };
         let (rec2, trace2) = fly(external().with_trace(true), &inp, seed, true).unwrap();
         assert_eq!(rec2, rec);
-        assert_eq!(trace2, trace);
+        // from the release on the same rows; before it (no carriage run)
+        // `land_with_trace` shows the deck from its own copy of the platform,
+        // an external source the deck at rest
+        let approach = |r: &TraceRow| r.phase == crate::record::TracePhase::Approach;
+        assert_eq!(trace2.len(), trace.len());
+        for (a, b) in trace2.iter().zip(&trace) {
+            if approach(b) {
+                assert_eq!(a.deck_pitch_rad, 0.0);
+                assert_eq!(
+                    (a.t_s, a.uav_x_m, a.carriage_x_m),
+                    (b.t_s, b.uav_x_m, b.carriage_x_m)
+                );
+            } else {
+                assert_eq!(a, b);
+            }
+        }
         let after = |r: &TraceRow| {
             rec.window_start_s
                 .is_some_and(|w| r.t_s > w + inp.params.t_sync + 1e-9)
@@ -415,10 +430,63 @@ mod tests {
                     (a.t_s, a.carriage_x_m, a.phase),
                     (b.t_s, b.carriage_x_m, b.phase)
                 );
-            } else {
+            } else if !approach(b) {
                 assert_eq!(a, b);
             }
         }
         assert!(n_after > 10, "{n_after} rows after the window");
+    }
+
+    /// Harden (issue 13 leftovers, closing note 4): trace rows before the
+    /// release showed the deck at rest. Now they show the deck at the
+    /// waiting carriage, from a copy of the platform the landing never
+    /// samples: the record is the untraced landing's byte for byte (here and
+    /// in tests/replay_cli.rs), the deck moves before the release and joins
+    /// the landing's own deck at the release continuously.
+    #[test]
+    fn the_trace_shows_the_deck_before_the_release() {
+        for (preset, hs) in [
+            (wave_motion::PlatformPreset::BargeParametric, 2.0),
+            (wave_motion::PlatformPreset::SemiSub, 3.0),
+        ] {
+            let inp = LandingInputs {
+                sea: Some(wave_motion::PlatformMotionConfig::preset(hs, 8.0, preset, 0).unwrap()),
+                ..LandingInputs::default()
+            };
+            for seed in [1, 7] {
+                let rec = crate::land(&inp, seed).unwrap();
+                let (rec_t, trace) = crate::land_with_trace(&inp, seed).unwrap();
+                assert_eq!(
+                    serde_json::to_string(&rec).unwrap(),
+                    serde_json::to_string(&rec_t).unwrap(),
+                    "tracing changed the record"
+                );
+                let n = trace
+                    .iter()
+                    .position(|r| r.phase != crate::record::TracePhase::Approach)
+                    .unwrap();
+                let before = &trace[..n];
+                assert!(before.len() > 100);
+                let (lo, hi) = before.iter().fold((f64::MAX, f64::MIN), |(lo, hi), r| {
+                    (lo.min(r.deck_pitch_rad), hi.max(r.deck_pitch_rad))
+                });
+                assert!(
+                    hi - lo > 1e-3,
+                    "the deck moves before the release: {lo} {hi}"
+                );
+                assert!(before.iter().all(|r| r.interface_z_m.is_finite()));
+                // continuous at the release: the change over the step there
+                // is of the order of the change over the step before
+                let jump = |i: usize| (trace[i].deck_pitch_rad - trace[i - 1].deck_pitch_rad).abs();
+                assert!(
+                    jump(n) < 3.0 * jump(n - 1) + 1e-4,
+                    "{} vs {}",
+                    jump(n),
+                    jump(n - 1)
+                );
+                let dz = (trace[n].interface_z_m - trace[n - 1].interface_z_m).abs();
+                assert!(dz < 0.1, "interface z jumps by {dz} m at the release");
+            }
+        }
     }
 }

@@ -495,6 +495,13 @@ pub struct LandingController<S: RigidMotionSource = DeckSampler> {
     vfilt: VerticalFilter,
     judge: WindowJudge,
     want_trace: bool,
+    /// A copy of the landing's platform taken before anything sampled it:
+    /// the deck of the trace rows before the release ([`Self::trace_row`];
+    /// `land_with_trace` only). The landing's own sampler is never asked for
+    /// them — its node recurrence starts at its first use, so an earlier
+    /// sample would move that start and could change the record by
+    /// round-off; this copy's nodes are its own.
+    trace_deck: Option<Box<Platform<DeckSampler>>>,
 
     /// Time of the last completed step [s].
     t: f64,
@@ -567,7 +574,10 @@ impl LandingController<DeckSampler> {
             fg.x_capture,
             inp.interface.height_m,
         )?;
-        Self::build(inp, seed, seeds, fg, plat, want_trace)
+        let trace_deck = (want_trace && inp.sea.is_some()).then(|| Box::new(plat.clone()));
+        let mut c = Self::build(inp, seed, seeds, fg, plat, want_trace)?;
+        c.trace_deck = trace_deck;
+        Ok(c)
     }
 }
 
@@ -636,6 +646,7 @@ impl<S: RigidMotionSource> LandingController<S> {
             vfilt: VerticalFilter::default(),
             judge: WindowJudge::new(),
             want_trace,
+            trace_deck: None,
             t: 0.0,
             run: None,
             plan: None,
@@ -1163,14 +1174,21 @@ impl<S: RigidMotionSource> LandingController<S> {
     /// is not sampled: the deck, interface and relative columns (and the
     /// aircraft's, while it rides the interface) are NaN, not a zero deck
     /// (review 3, finding 4).
-    pub fn trace_row(&self, s: &AircraftState) -> TraceRow {
+    pub fn trace_row(&mut self, s: &AircraftState) -> TraceRow {
+        // before the release: the deck at the waiting carriage from the
+        // trace's own copy of the platform (at rest without one: fixed
+        // ground, or an external motion source)
+        let dk0 = match (self.run.is_none(), self.trace_deck.as_mut()) {
+            (true, Some(p)) => p.at(self.t, self.fg.x_start, 0.0).1,
+            _ => DeckPoint::default(),
+        };
         let ap = &self.inp.approach.autopilot;
         match self.run.as_ref() {
             None => row(
                 self.t,
                 s,
                 None,
-                &DeckPoint::default(),
+                &dk0,
                 &self.ifs,
                 None,
                 self.cradle_pitch,

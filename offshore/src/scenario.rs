@@ -845,7 +845,10 @@ mod tests {
         assert!(field_of(i.validate().unwrap_err()).starts_with("sea.synthesis.n_components"));
         // ... the same at 120 s (2.4e9, 2.7 s) and every coupling the code uses pass
         i.coupling.t_max_s = 120.0;
-        assert_eq!(i.coupling.landing_steps(0.2).total(), 3000.0 + 200.0 + 250.0);
+        assert_eq!(
+            i.coupling.landing_steps(0.2).total(),
+            3000.0 + 200.0 + 250.0
+        );
         i.validate().unwrap();
         for c in [Coupling::default(), Coupling::reference()] {
             let i = LandingInputs {
