@@ -193,7 +193,10 @@ fn rao_csv_platform_replays_byte_identically() {
         text += &format!("heave,{w},0,{},0\n", 1.0 / (1.0 + w * w));
         text += &format!("pitch,{w},0,{},1.5\n", 0.02 * w);
     }
-    std::fs::write(&rao, text).unwrap();
+    std::fs::write(&rao, &text).unwrap();
+    // (`replays_identically("rao", …)` writes its trace to rao.csv)
+    let table = tmp("rao_table.csv");
+    std::fs::write(&table, &text).unwrap();
     let r = replays_identically(
         "rao",
         &[
@@ -209,6 +212,28 @@ fn rao_csv_platform_replays_byte_identically() {
         ],
     );
     assert!(r["inputs"]["sea"]["response"]["Table"].is_object());
+    // the table ends at 3 rad/s and the waves reach above it: the direct run
+    // warns, and now the replay too, with the same numbers (closing note 4:
+    // a replayed table did not repeat the frequency-coverage warning)
+    let direct = bin()
+        .args(["land", "--hs", "1.5", "--tp", "8", "--rao-csv"])
+        .arg(&table)
+        .args(["--seed", "8"])
+        .output()
+        .unwrap();
+    let replay = bin()
+        .args(["land", "--inputs"])
+        .arg(tmp("rao.json"))
+        .output()
+        .unwrap();
+    let coverage = |o: &std::process::Output| {
+        String::from_utf8_lossy(&o.stderr)
+            .lines()
+            .filter_map(|l| l.split_once(" ends at omega").map(|(_, b)| b.to_string()))
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(coverage(&direct).len(), 1, "{direct:?}");
+    assert_eq!(coverage(&direct), coverage(&replay), "{replay:?}");
 }
 
 #[test]

@@ -329,8 +329,9 @@ pub fn replay_run_error(file: Option<&Path>, e: elektrail_offshore::OffshoreErro
 /// `--inputs FILE` (`-` = stdin, both at most [`MAX_INPUTS_BYTES`]) read
 /// back through [`elektrail_offshore::replay`]: the inputs, the seed
 /// (`--seed`, else the record's) and the sea's validity warnings (the rule
-/// of every sea option, [`super::sea::validity_warnings`]; printed to
-/// stderr). A bad file is a usage error naming the file and the field path.
+/// of every sea option, [`super::sea::validity_warnings`], and a non-preset
+/// RAO table's frequency coverage, [`super::sea::replayed_table_warning`];
+/// printed to stderr). A bad file is a usage error naming the file and the field path.
 /// With `--seed` the sea's `synthesis.seed` is set to it, as a direct run
 /// with `--seed` writes it (the field is replaced by the landing's sea
 /// stream, so only the record changes: it is the direct run's, review 5 F3).
@@ -369,9 +370,16 @@ pub fn replay_inputs<I: ReplayInputs>(
             "--inputs {name}: a bare inputs object has no seed: add --seed N"
         ))
     })?;
+    // the rules of every sea option: validity, and a (non-preset) RAO
+    // table's frequency coverage for the landing's own sea seed
     let warnings = match sea(&mut r.inputs) {
-        Some(c) => super::sea::validity_warnings(c)
-            .map_err(|e| CliError::usage(format!("--inputs {name}: {}", e.message)))?,
+        Some(c) => {
+            let named = |e: CliError| CliError::usage(format!("--inputs {name}: {}", e.message));
+            let mut w = super::sea::validity_warnings(c).map_err(named)?;
+            let sea_seed = elektrail_offshore::Seeds::split(seed).sea;
+            w.extend(super::sea::replayed_table_warning(c, sea_seed).map_err(named)?);
+            w
+        }
         None => Vec::new(),
     };
     for w in &warnings {

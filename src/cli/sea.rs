@@ -388,24 +388,7 @@ impl SeaArgs {
         config: &PlatformMotionConfig,
         motion: &PlatformMotion,
     ) -> Option<String> {
-        let (ResponseModel::Table(set), Some(option)) = (&config.response, self.table_option())
-        else {
-            return None;
-        };
-        let comps = motion.wave_field().components();
-        let w_max = comps.iter().map(|c| c.omega).fold(0.0, f64::max);
-        let w_rao = set.omega_max().filter(|&w| w < w_max)?;
-        let total: f64 = comps.iter().map(|c| c.amplitude * c.amplitude).sum();
-        let above: f64 = comps
-            .iter()
-            .filter(|c| c.omega > w_rao)
-            .map(|c| c.amplitude * c.amplitude)
-            .sum();
-        Some(format!(
-            "{option} ends at omega = {w_rao:.3} rad/s but wave components reach {w_max:.3} rad/s; \
-             the RAO is zero above the table ({:.2} % of the wave variance gets no response)",
-            100.0 * above / total.max(f64::MIN_POSITIVE)
-        ))
+        coverage_warning(config, motion, self.table_option()?)
     }
 
     /// Build the sea (or `None` for fixed ground), check its validity
@@ -448,6 +431,63 @@ pub fn validity_warnings(config: &PlatformMotionConfig) -> Result<Vec<String>, C
         }
     }
     Ok(warnings)
+}
+
+/// The coverage warning of an RAO table given by `option` (the RAO is zero
+/// above its last frequency): how much of the wave variance the components
+/// above it carry.
+fn coverage_warning(
+    config: &PlatformMotionConfig,
+    motion: &PlatformMotion,
+    option: &str,
+) -> Option<String> {
+    let ResponseModel::Table(set) = &config.response else {
+        return None;
+    };
+    let comps = motion.wave_field().components();
+    let w_max = comps.iter().map(|c| c.omega).fold(0.0, f64::max);
+    let w_rao = set.omega_max().filter(|&w| w < w_max)?;
+    let total: f64 = comps.iter().map(|c| c.amplitude * c.amplitude).sum();
+    let above: f64 = comps
+        .iter()
+        .filter(|c| c.omega > w_rao)
+        .map(|c| c.amplitude * c.amplitude)
+        .sum();
+    Some(format!(
+        "{option} ends at omega = {w_rao:.3} rad/s but wave components reach {w_max:.3} rad/s; \
+         the RAO is zero above the table ({:.2} % of the wave variance gets no response)",
+        100.0 * above / total.max(f64::MIN_POSITIVE)
+    ))
+}
+
+/// The frequency-coverage warning of an RAO table read back from a record
+/// (`land`/`launch --inputs`): the rule of `--rao-csv`/`--hydro-json` for
+/// the sea synthesised with `sea_seed`, unless the table is a BEM preset's
+/// (tabulated to 3 rad/s, where their RAOs have decayed: a direct run with a
+/// preset does not check either). A preset with `--viscous-damping` is not
+/// recognised as a preset, so its replay may warn where its direct run did
+/// not.
+pub fn replayed_table_warning(
+    config: &PlatformMotionConfig,
+    sea_seed: u64,
+) -> Result<Option<String>, CliError> {
+    let ResponseModel::Table(_) = &config.response else {
+        return Ok(None);
+    };
+    if wave_motion::PlatformPreset::ALL
+        .iter()
+        .any(|p| p.response() == config.response)
+    {
+        return Ok(None);
+    }
+    let mut c = config.clone();
+    c.synthesis.seed = sea_seed;
+    let motion = PlatformMotion::new(c).map_err(|e| CliError::usage(e.to_string()))?;
+    Ok(coverage_warning(
+        config,
+        &motion,
+        "the RAO table (inputs.sea.response)",
+    ))
 }
 
 /// The options that set the sea state (all of [`SeaArgs`] but `--seed`):
