@@ -21,6 +21,10 @@
 //! `--coupling SPEC` times (and checks) every scenario with that coupling
 //! (`field=value,…` as below) instead of the defaults.
 //!
+//! `--records N` prints each record's result, first failure and numbers
+//! ([`quantities_with`]) alone, one line per landing (for a comparison of
+//! two builds).
+//!
 //! `--dump N` prints the records and time series (JSON) of seeds 0…N−1 of
 //! the four scenarios below and of two take-offs (fixed ground; barge Hs
 //! 2 m): `md5sum` of the output before and after a change shows whether the
@@ -184,7 +188,7 @@ fn coupling_spec(spec: &str) -> elektrail_offshore::Coupling {
 }
 
 /// `--dump N`: records and traces as JSON lines.
-fn dump(n: u64) {
+fn dump(n: u64, traces: bool) {
     let mut sc = scenarios();
     sc.push((
         "barge_hs4_tp8",
@@ -195,10 +199,25 @@ fn dump(n: u64) {
     ));
     for (name, inp) in &sc {
         for s in 0..n {
+            if !traces {
+                // the result and every number of the record, not its inputs
+                // (which hold the platform's RAO tables, ≈ 0.3 MB)
+                let r = land(inp, s).unwrap();
+                let q: Vec<String> = quantities_with(&r, true)
+                    .iter()
+                    .map(|(k, v)| format!("{k}={v:e}"))
+                    .collect();
+                let ff = r.first_failed.as_deref().unwrap_or("-");
+                println!("{name} {s} {:?} {ff} {}", r.result, q.join(" "));
+                continue;
+            }
             let (r, t) = elektrail_offshore::land_with_trace(inp, s).unwrap();
             println!("{name} {s} {}", serde_json::to_string(&r).unwrap());
             println!("{name} {s} {}", serde_json::to_string(&t).unwrap());
         }
+    }
+    if !traces {
+        return;
     }
     let launches = [
         elektrail_offshore::LaunchInputs::default(),
@@ -321,7 +340,11 @@ fn main() {
     let n = value("--n").and_then(|v| v.parse().ok()).unwrap_or(N_TIME);
     let only = value("--only").unwrap_or_default();
     if let Some(n) = value("--dump").and_then(|v| v.parse::<u64>().ok()) {
-        dump(n);
+        dump(n, true);
+        return;
+    }
+    if let Some(n) = value("--records").and_then(|v| v.parse::<u64>().ok()) {
+        dump(n, false);
         return;
     }
     if let Some(i) = args.iter().position(|a| a == "--compare") {

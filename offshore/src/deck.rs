@@ -24,7 +24,9 @@ use wave_motion::{
 };
 
 /// Quintic Hermite basis and its first two derivatives at s ∈ [0, 1]:
-/// `[x0, h v0, h² a0, x1, h v1, h² a1]` weights.
+/// `[x0, h v0, h² a0, x1, h v1, h² a1]` weights (the definition
+/// [`Hermite5`]'s power form is checked against).
+#[cfg(test)]
 fn hermite5(s: f64) -> ([f64; 6], [f64; 6], [f64; 6]) {
     let s2 = s * s;
     let s3 = s2 * s;
@@ -80,6 +82,8 @@ pub struct DeckSampler {
     pub n_synthesised: usize,
     /// The last interpolated instant and its motion.
     last: Option<(f64, RigidMotion)>,
+    /// The interval of the last interpolation and its polynomial.
+    interval: Option<(usize, Hermite5)>,
 }
 
 impl DeckSampler {
@@ -97,6 +101,7 @@ impl DeckSampler {
             full_rate: false,
             n_synthesised: 0,
             last: None,
+            interval: None,
         }
     }
 
@@ -162,8 +167,16 @@ impl DeckSampler {
         // u ≥ 0 (NaN → 0 by the max): truncation is ⌊u⌋ without libm's floor
         let k = (u as usize).min(10_000_000);
         let s = (u - k as f64).clamp(0.0, 1.0);
-        let (a, b) = (self.node(k), self.node(k + 1));
-        let out = hermite5_between(&a, &b, self.node_s, s);
+        let poly = match self.interval {
+            Some((ki, p)) if ki == k => p,
+            _ => {
+                let (a, b) = (self.node(k), self.node(k + 1));
+                let p = Hermite5::new(&a, &b, self.node_s);
+                self.interval = Some((k, p));
+                p
+            }
+        };
+        let out = poly.at(s);
         self.last = Some((t, out));
         out
     }
@@ -175,23 +188,66 @@ impl DeckSampler {
 /// quintics; error O(h⁶) in displacement). The deck sampler's nodes and a
 /// co-simulation's communication points ([`crate::landing_controller::ExtrapolatedMotion`]).
 pub(crate) fn hermite5_between(a: &RigidMotion, b: &RigidMotion, h: f64, s: f64) -> RigidMotion {
-    let (w, dw, ddw) = hermite5(s);
-    let mut out = RigidMotion::default();
-    for i in 0..6 {
-        let c = [
-            a.disp[i],
-            h * a.vel[i],
-            h * h * a.acc[i],
-            b.disp[i],
-            h * b.vel[i],
-            h * h * b.acc[i],
-        ];
-        let dot = |w: &[f64; 6]| w.iter().zip(&c).map(|(w, c)| w * c).sum::<f64>();
-        out.disp[i] = dot(&w);
-        out.vel[i] = dot(&dw) / h;
-        out.acc[i] = dot(&ddw) / (h * h);
+    Hermite5::new(a, b, h).at(s)
+}
+
+/// The quintic Hermite interpolant of one interval in power form: per DOF
+/// the polynomial in s ∈ [0, 1] of the displacement and of its first two
+/// derivatives (divided by h and h², so they are the velocity and the
+/// acceleration), for evaluation by Horner's rule. The coefficients are the
+/// Hermite basis of [`hermite5`] expanded in powers of s; built once per
+/// interval, so an interval's many evaluations pay only the Horner sums.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Hermite5 {
+    /// x(s) = Σ p[j] s^j.
+    p: [[f64; 6]; 6],
+    /// v(s) = Σ dp[j] s^j = x'(s) / h.
+    dp: [[f64; 5]; 6],
+    /// a(s) = Σ ddp[j] s^j = x''(s) / h².
+    ddp: [[f64; 4]; 6],
+}
+
+impl Hermite5 {
+    /// The interpolant between the motions `a` and `b` at the ends of an
+    /// interval of length `h` [s].
+    pub(crate) fn new(a: &RigidMotion, b: &RigidMotion, h: f64) -> Self {
+        let mut out = Hermite5 {
+            p: [[0.0; 6]; 6],
+            dp: [[0.0; 5]; 6],
+            ddp: [[0.0; 4]; 6],
+        };
+        let (ih, ih2) = (1.0 / h, 1.0 / (h * h));
+        for i in 0..6 {
+            let (x0, v0, a0) = (a.disp[i], h * a.vel[i], h * h * a.acc[i]);
+            let (x1, v1, a1) = (b.disp[i], h * b.vel[i], h * h * b.acc[i]);
+            let p = [
+                x0,
+                v0,
+                0.5 * a0,
+                -10.0 * x0 - 6.0 * v0 - 1.5 * a0 + 10.0 * x1 - 4.0 * v1 + 0.5 * a1,
+                15.0 * x0 + 8.0 * v0 + 1.5 * a0 - 15.0 * x1 + 7.0 * v1 - a1,
+                -6.0 * x0 - 3.0 * v0 - 0.5 * a0 + 6.0 * x1 - 3.0 * v1 + 0.5 * a1,
+            ];
+            out.p[i] = p;
+            out.dp[i] = [p[1], 2.0 * p[2], 3.0 * p[3], 4.0 * p[4], 5.0 * p[5]].map(|c| c * ih);
+            out.ddp[i] = [2.0 * p[2], 6.0 * p[3], 12.0 * p[4], 20.0 * p[5]].map(|c| c * ih2);
+        }
+        out
     }
-    out
+
+    /// The motion at fraction `s` ∈ [0, 1] of the interval.
+    pub(crate) fn at(&self, s: f64) -> RigidMotion {
+        fn horner<const N: usize>(c: &[f64; N], s: f64) -> f64 {
+            c.iter().rev().fold(0.0, |acc, &c| acc * s + c)
+        }
+        let mut out = RigidMotion::default();
+        for i in 0..6 {
+            out.disp[i] = horner(&self.p[i], s);
+            out.vel[i] = horner(&self.dp[i], s);
+            out.acc[i] = horner(&self.ddp[i], s);
+        }
+        out
+    }
 }
 
 /// Geometry of the rail on the deck: where the capture zone is and how high
@@ -275,6 +331,52 @@ mod tests {
             axis_heading_rad: 0.0,
         };
         PlatformMotion::new(c).unwrap()
+    }
+
+    /// The power form (Horner) is the basis form to round-off, and matches
+    /// the end conditions.
+    #[test]
+    fn power_form_is_the_hermite_basis() {
+        let mut a = RigidMotion::default();
+        let mut b = RigidMotion::default();
+        for i in 0..6 {
+            let f = i as f64 + 1.0;
+            (a.disp[i], a.vel[i], a.acc[i]) = (0.3 * f, -0.7 / f, 0.11 * f);
+            (b.disp[i], b.vel[i], b.acc[i]) = (-0.2 * f, 0.5 * f, -0.9 / f);
+        }
+        let h = 0.2;
+        let poly = Hermite5::new(&a, &b, h);
+        let mut worst: f64 = 0.0;
+        for k in 0..=50 {
+            let s = k as f64 / 50.0;
+            let (w, dw, ddw) = hermite5(s);
+            let q = poly.at(s);
+            for i in 0..6 {
+                let c = [
+                    a.disp[i],
+                    h * a.vel[i],
+                    h * h * a.acc[i],
+                    b.disp[i],
+                    h * b.vel[i],
+                    h * h * b.acc[i],
+                ];
+                let dot = |w: &[f64; 6]| w.iter().zip(&c).map(|(w, c)| w * c).sum::<f64>();
+                worst = worst
+                    .max((q.disp[i] - dot(&w)).abs())
+                    .max((q.vel[i] - dot(&dw) / h).abs() * h)
+                    .max((q.acc[i] - dot(&ddw) / (h * h)).abs() * h * h);
+            }
+        }
+        // values and coefficients up to ≈ 50: round-off ≈ 1e-13 (measured 7.6e-14)
+        assert!(worst < 1e-12, "power vs basis form: {worst:e}");
+        let (p0, p1) = (poly.at(0.0), poly.at(1.0));
+        for i in 0..6 {
+            assert_eq!((p0.disp[i], p0.vel[i]), (a.disp[i], a.vel[i]));
+            assert!((p0.acc[i] - a.acc[i]).abs() < 1e-12);
+            assert!((p1.disp[i] - b.disp[i]).abs() < 1e-14);
+            assert!((p1.vel[i] - b.vel[i]).abs() < 1e-12);
+            assert!((p1.acc[i] - b.acc[i]).abs() < 1e-10);
+        }
     }
 
     #[test]
