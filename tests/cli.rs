@@ -1,6 +1,8 @@
 //! The `elektrail` binary as a user meets it: JSON schema of `paper --json`,
 //! CSV from `simulate`, plots, and clear errors for bad input.
 
+mod common;
+
 use std::process::Command;
 
 fn bin() -> Command {
@@ -70,8 +72,7 @@ fn paper_table_shows_both_values_and_explains() {
 
 #[test]
 fn simulate_writes_csv_and_plot() {
-    let dir = std::env::temp_dir().join(format!("elektrail-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::scratch_dir("cli");
     let csv = dir.join("run.csv");
     let svg = dir.join("run.svg");
     let out = bin()
@@ -111,8 +112,7 @@ fn simulate_writes_csv_and_plot() {
 
 #[test]
 fn bad_params_file_is_rejected_with_field_and_range() {
-    let dir = std::env::temp_dir().join(format!("elektrail-cli-bad-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::scratch_dir("cli-bad");
     let f = dir.join("bad.toml");
     std::fs::write(&f, "m_bt = -3.0\n").unwrap();
     let out = bin()
@@ -144,8 +144,7 @@ fn bad_params_file_is_rejected_with_field_and_range() {
 
 #[test]
 fn whole_run_on_fixed_ground_and_on_a_moving_deck() {
-    let dir = std::env::temp_dir().join(format!("elektrail-cli-run-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::scratch_dir("cli-run");
     let csv = dir.join("run.csv");
     let fixed = bin()
         .args(["run", "--operation", "landing", "--out"])
@@ -206,7 +205,7 @@ fn whole_run_on_fixed_ground_and_on_a_moving_deck() {
 // ---- issue 8: verdicts, exit codes, output files, options, params ----
 
 fn tmpdir(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("elektrail-cli8-{}-{name}", std::process::id()));
+    let d = common::scratch_dir("cli8").join(name);
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d

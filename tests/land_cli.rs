@@ -1,6 +1,8 @@
 //! `elektrail land` / `elektrail launch` as a user meets them: the summary's
 //! first line, exit codes, CSV columns with units, the record, named errors.
 
+mod common;
+
 use std::process::Command;
 
 fn bin() -> Command {
@@ -13,9 +15,7 @@ const LAND_HS1: [&str; 5] = ["land", "--hs", "1", "--tp", "8"];
 const SEMISUB_WIND_SEED7: [&str; 6] = ["--platform", "semisub", "--headwind", "8", "--seed", "7"];
 
 fn tmp(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("elektrail-land-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d.join(name)
+    common::scratch_dir("land-cli").join(name)
 }
 
 #[test]

@@ -4,6 +4,8 @@
 //! Small swarms keep these tests short; the full-size results are in
 //! docs/optimisation.md.
 
+mod common;
+
 use std::process::Command;
 use std::sync::OnceLock;
 
@@ -221,8 +223,7 @@ fn evaluator_agrees_with_the_paper_reproduction() {
 
 #[test]
 fn cli_out_file_is_reproduced_by_paper_and_run() {
-    let dir = std::env::temp_dir().join(format!("elektrail-opt-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::scratch_dir("optimise");
     let toml = dir.join("design.toml");
     let svg = dir.join("pareto.svg");
     let bin = env!("CARGO_BIN_EXE_elektrail");

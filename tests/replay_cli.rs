@@ -3,6 +3,8 @@
 //! same CSV trace), for the kinds of scenario the CLI can build; bad files
 //! are named errors with exit code 2.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -11,9 +13,7 @@ fn bin() -> Command {
 }
 
 fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("elektrail-replay-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d.join(name)
+    common::scratch_dir("replay-cli").join(name)
 }
 
 fn run(args: &[&str], rec: &Path, csv: &Path) -> std::process::Output {

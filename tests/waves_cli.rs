@@ -1,13 +1,13 @@
 //! `elektrail waves` as a user meets it: CSV header and units, printed summary,
 //! along-track acceleration from surge, RAO-table options and clear errors.
 
+mod common;
+
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
 fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("waves_cli_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    common::scratch_dir("waves-cli").join(name)
 }
 
 fn waves(args: &[&str]) -> Output {
