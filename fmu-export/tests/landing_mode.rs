@@ -265,13 +265,29 @@ impl<'a> Side<'a> {
     }
 }
 
+/// Largest tolerance (in margin units) of a criterion that may explain a
+/// decision flip as an edge case. A margin runs from 0 (the value at its
+/// tolerance) to 1 (the value 0), so "m_i ≤ tol_i" says something only where
+/// tol_i is a small part of that range: with tol_i ≥ 1 (dvx, sink rate at
+/// 20 ms, from the worst case of the late navigation samples) every
+/// capture is "at the edge" and a flip of any cause would pass. At 0.1 a
+/// flip is accepted only where the deciding value was within 10 % of its
+/// tolerance of failing. Measured (ziggurat normals, the cases of
+/// `coupled_landing_mode_is_the_landing_at_1_and_20_ms`): at 1 and 5 ms
+/// every capture criterion's tolerance is ≤ 0.03 margin units, at 20 ms
+/// none of dx, dvx, sink rate, dz is below 0.19: at 20 ms (and 1 ms against
+/// 20 ms, the sum of both) the decisions must be equal; the edge rule
+/// applies at 1 and 5 ms.
+const MAX_DECIDING_TOL: f64 = 0.1;
+
 /// How two runs of the same landing compare against the tolerance `tol`
 /// (in margin units) of their distance.
 #[derive(Debug, PartialEq)]
 enum Comparison {
     /// The same capture instant (or both without one): every margin within
     /// `tol` (`ratio` ≤ 1); the decisions equal, or different only where a
-    /// margin is within its tolerance of 0 (then on both sides of 0).
+    /// margin with a tolerance ≤ [`MAX_DECIDING_TOL`] is within it of 0
+    /// (then on both sides of 0).
     Same { ratio: f64, key: &'static str },
     /// Different capture instants (one a grid step later, or a wave-off):
     /// the margins are of different instants and not compared. Legitimate
@@ -279,7 +295,9 @@ enum Comparison {
     /// held, and at that instant the other run failed one, i, so that run's
     /// margin m_i ≥ 0 is within tol_i of the other's < 0: some capture
     /// criterion's margin of the earlier capturer is ≤ its tolerance. `edge`
-    /// is min_i m_i / tol_i of that run (≤ 1 asserted).
+    /// is min_i m_i / tol_i of that run over the criteria whose tolerance is
+    /// ≤ [`MAX_DECIDING_TOL`] (∞ when there is none: then no flip is
+    /// legitimate; ≤ 1 asserted).
     CaptureMoved {
         earlier: String,
         edge: f64,
@@ -302,8 +320,11 @@ fn compare(a: &Side, b: &Side, tol: &[f64; 12]) -> Comparison {
         (None, Some(_)) => b,
         _ => a,
     };
-    let (mut edge, mut key) = (f64::INFINITY, "");
+    let (mut edge, mut key) = (f64::INFINITY, "no criterion with a small enough tolerance");
     for (i, c) in MARGIN_KEYS.iter().enumerate().take(8) {
+        if tol[i].is_nan() || tol[i] > MAX_DECIDING_TOL {
+            continue;
+        }
         let r = first.margins[i] / tol[i];
         if r.is_nan() || r < edge {
             edge = if r.is_nan() { f64::INFINITY } else { r };
@@ -329,16 +350,16 @@ fn check(what: &str, a: &Side, b: &Side, tol: &[f64; 12]) -> (bool, f64, &'stati
             );
             if flip {
                 // a sign differs: only where both are within the tolerance
-                // of 0 (implied by ratio ≤ 1 when the criterion's margins
-                // straddle 0; asserted for the message)
+                // of 0 and that tolerance is small enough to decide
                 let straddles = (0..12).any(|i| {
                     (a.margins[i] >= 0.0) != (b.margins[i] >= 0.0)
+                        && tol[i] <= MAX_DECIDING_TOL
                         && a.margins[i].abs() <= tol[i]
                         && b.margins[i].abs() <= tol[i]
                 });
                 assert!(
                     straddles,
-                    "{what}: decisions {:?} vs {:?} differ, no margin within its tolerance of 0",
+                    "{what}: decisions {:?} vs {:?} differ, no margin within its tolerance (≤ {MAX_DECIDING_TOL}) of 0",
                     a.decision, b.decision
                 );
                 println!(
@@ -405,6 +426,40 @@ fn a_decision_flip_is_accepted_only_at_a_criterion_edge() {
     assert!(check("t", &stop_holds, &stop_fails, &tol).0);
     assert!(fails(&captured, &stop_fails));
     assert!(!check("t", &captured, &captured, &tol).0);
+
+    // The tolerances the coupled test derives at H = 20 ms (barge Hs 2
+    // seed 1: dx 0.25, dvx 1.2, sink 0.9, dz 0.3 margin units): a tolerance
+    // ≥ 1 puts every capture "at the edge", so none of these may decide.
+    let mut tol20 = [0.02; 12];
+    tol20[0] = 0.25; // dx
+    tol20[1] = 0.25; // dy
+    tol20[2] = 1.2; // dvx
+    tol20[3] = 0.9; // sink rate
+    tol20[4] = 0.3; // dz
+    let fails20 =
+        |a: &Side, b: &Side| catch_unwind(AssertUnwindSafe(|| check("t", a, b, &tol20))).is_err();
+    // all margins 0.5 captured against a wave-off: must fail (0.5/1.2 ≤ 1
+    // passed before MAX_DECIDING_TOL)
+    assert!(fails20(&captured, &waved_off));
+    assert!(fails20(&waved_off, &captured));
+    assert!(fails20(&captured, &later));
+    // even a sink margin inside its 20 ms tolerance does not decide
+    assert!(fails20(&at_edge, &waved_off));
+    // a margin whose 20 ms tolerance is small (dyaw 0.02) still may
+    let mut m = [0.5; 12];
+    m[5] = 0.01;
+    let yaw_edge = side((1, 0, false), Some(7.7), m);
+    assert!(check("t", &yaw_edge, &waved_off, &tol20).0);
+    // the same instant: a flip straddling 0 on sink rate (tolerance 0.9)
+    // fails; on the stop (tolerance 0.02) it is an edge case
+    let mut m = [0.5; 12];
+    m[3] = -0.3;
+    let sink_fails = side((2, 4, false), Some(7.7), m);
+    let mut m = [0.5; 12];
+    m[3] = 0.3;
+    let sink_holds = side((1, 0, false), Some(7.7), m);
+    assert!(fails20(&sink_holds, &sink_fails));
+    assert!(check("t", &stop_holds, &stop_fails, &tol20).0);
 }
 
 #[test]
