@@ -302,6 +302,19 @@ struct TurbulenceStats {
     sd_sink: f64,
     worst_dz: f64,
     sink_range: (f64, f64),
+    /// 0.9-quantiles over the seeds of the largest |y| over the last 100 m
+    /// [m], of |z| at the capture point [m] and of the largest |a| [m/s²].
+    q90_y_final: f64,
+    q90_dz: f64,
+    q90_accel: f64,
+}
+
+/// The q-quantile of `v` (the smallest value with at least a fraction q of
+/// the values at or below it).
+fn quantile(v: &mut [f64], q: f64) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let i = ((q * v.len() as f64).ceil() as usize).clamp(1, v.len()) - 1;
+    v[i]
 }
 
 /// Never-exceed airspeed for the turbulence statistics [m/s]. **Assumed**
@@ -338,6 +351,7 @@ fn turbulence_statistics(ap: &AutopilotConfig, sigma_scale: f64, n: u64) -> Turb
     };
     let (mut sum_sink, mut sum_sink2) = (0.0, 0.0);
     let (mut n_y2, mut n_dz1) = (0usize, 0usize);
+    let (mut ys, mut dzs, mut accels) = (Vec::new(), Vec::new(), Vec::new());
     for seed in 0..n {
         let d = DispersionSigma::default().draw(seed).unwrap();
         let wind = Wind::new(cfg.clone(), seed).unwrap();
@@ -392,6 +406,9 @@ fn turbulence_statistics(ap: &AutopilotConfig, sigma_scale: f64, n: u64) -> Turb
         n_y2 += (f.max_abs_y_final > 2.0) as usize;
         n_dz1 += (s.pos.z.abs() > 1.0) as usize;
         st.worst_dz = st.worst_dz.max(s.pos.z.abs());
+        ys.push(f.max_abs_y_final);
+        dzs.push(s.pos.z.abs());
+        accels.push(f.max_accel);
         let sink = -s.vel.z;
         st.sink_range = (st.sink_range.0.min(sink), st.sink_range.1.max(sink));
         sum_sink += sink;
@@ -404,6 +421,9 @@ fn turbulence_statistics(ap: &AutopilotConfig, sigma_scale: f64, n: u64) -> Turb
         .sqrt();
     st.frac_y_final_over_2 = n_y2 as f64 / nf;
     st.frac_dz_over_1 = n_dz1 as f64 / nf;
+    st.q90_y_final = quantile(&mut ys, 0.9);
+    st.q90_dz = quantile(&mut dzs, 0.9);
+    st.q90_accel = quantile(&mut accels, 0.9);
     st
 }
 
@@ -447,6 +467,30 @@ fn turbulence_failures(st: &TurbulenceStats) -> Vec<String> {
             st.frac_dz_over_1
         ));
     }
+    // Distribution of the tracking errors and loads (review 6 F2): the
+    // 0.9-quantiles over the seeds at ≈ 1.5 × measured (seeds 0–399, polar
+    // normals: |y| over the last 100 m 0.316 m, |z| at capture 0.349 m,
+    // peak |a| 7.53 m/s², worst single seed 10.47 m/s²; 100 seeds: 0.291 m,
+    // 0.380 m, 7.56 m/s²), so another realisation passes and a lateral loop
+    // that has lost its damping or half its course gain does not.
+    if st.q90_y_final > 0.47 {
+        v.push(format!(
+            "0.9-quantile of |y| over the last 100 m {} m (bound 0.47 m)",
+            st.q90_y_final
+        ));
+    }
+    if st.q90_dz > 0.52 {
+        v.push(format!(
+            "0.9-quantile of |z| at capture {} m (bound 0.52 m)",
+            st.q90_dz
+        ));
+    }
+    if st.q90_accel > 11.3 {
+        v.push(format!(
+            "0.9-quantile of the peak acceleration {} m/s² (bound 11.3 m/s²)",
+            st.q90_accel
+        ));
+    }
     // σ_w = 1 m/s with L_w ≈ 10 m near the sea moves the aircraft vertically
     // by several tenths of a m/s at capture (it may even be climbing): the
     // capture criteria, not the autopilot, have to judge that. The mean stays
@@ -462,8 +506,17 @@ fn turbulence_failures(st: &TurbulenceStats) -> Vec<String> {
 
 /// Approaches from 700 m in W20 10 m/s Dryden turbulence over 400 seeds
 /// (statements: [`turbulence_failures`]); then the same statements must
-/// fail for a broken speed hold (k_V 0.5 → 0.02 1/s) and for doubled
-/// turbulence (σ_w 1 → 2 m/s), 100 seeds each.
+/// fail for a broken speed hold (k_V 0.5 → 0.02 1/s), for doubled
+/// turbulence (σ_w 1 → 2 m/s) and for a halved course gain (k_χ 1 → 0.5
+/// 1/s: 0.9-quantile of |y| over the last 100 m 0.62 m against the bound
+/// 0.47 m), 100 seeds each. Not caught (review 6 F2, measured over seeds
+/// 0–399 with the polar normals, 0.9-quantiles of |y| last 100 m / |z| at
+/// capture / peak |a|): default 0.316 m / 0.349 m / 7.53 m/s²; k_y halved
+/// 0.381 / 0.352 / 7.53 (|y| +20 %); k_vz halved 0.314 / 0.465 / 7.22 (|z|
+/// +33 %); k_h halved 0.316 / 0.346 / 7.48 (no statistic moves). Bounds at
+/// ≈ 1.5 × measured, which another realisation of the turbulence must pass,
+/// cannot see a 20–33 % change; k_h's effect (the slow glide-path loop)
+/// is below the turbulence's at every quantity measured here.
 #[test]
 fn approaches_in_turbulence_stay_stable_and_reach_the_capture_point() {
     let ap = AutopilotConfig::default();
@@ -475,7 +528,15 @@ fn approaches_in_turbulence_stay_stable_and_reach_the_capture_point() {
         k_v: 0.02,
         ..ap.clone()
     };
-    for (name, ap, scale) in [("k_V 0.02", &broken, 1.0), ("σ_w doubled", &ap, 2.0)] {
+    let slow_turn = AutopilotConfig {
+        k_chi: ap.k_chi / 2.0,
+        ..ap.clone()
+    };
+    for (name, ap, scale) in [
+        ("k_V 0.02", &broken, 1.0),
+        ("σ_w doubled", &ap, 2.0),
+        ("k_χ halved", &slow_turn, 1.0),
+    ] {
         let st = turbulence_statistics(ap, scale, 100);
         let f = turbulence_failures(&st);
         eprintln!("{name}: {} statements fail: {f:?}", f.len());
