@@ -355,11 +355,14 @@ fn wave_off_stops_the_empty_carriage() {
 /// |Δ stop| < 2 cm where (a) captures at the same instant (the criteria hold
 /// first at the same grid point); the 0.9-quantile of |Δ stop| below 1 cm
 /// (a) and 8 cm (b), its median below 3 mm (a) and 25 mm (b); the mean *absolute* margin difference of every
-/// criterion below 0.1 (a) and 0.12 (b). No per-seed maximum where the
-/// capture instant moved: a criterion that holds one window step earlier
-/// or later changes the relative speed at the capture and so the stop, by
-/// an amount that depends on the realisation (the ziggurat normals moved
-/// one seed's capture by 23.5 ms and its stop by 4.2 cm at Hs 2 m).
+/// criterion below 0.1 (a) and 0.12 (b). Where the capture instant moved,
+/// a criterion that holds one window step earlier or later changes the
+/// relative speed at the capture and so the stop, by an amount that depends
+/// on the realisation (the ziggurat normals moved one seed's capture by
+/// 23.5 ms and its stop by 4.2 cm at Hs 2 m): there only a loose per-seed
+/// cap, |Δ stop| < 5 cm (a) and 20 cm (b), so that an error confined to a
+/// few seeds (a rare branch: a replan, a wave-off, one deck phase), which
+/// the quantiles cannot see, still fails when it is gross.
 ///
 /// Measured (polar draws / ziggurat draws), Hs 2 / Hs 4: flips (a) 0 / 1
 /// and 0 / 0, (b) 0 / 1 and 0 / 1; same-instant max |Δ stop| (a) 9.7 / 1.8
@@ -393,13 +396,14 @@ fn coarse_coupling_converges_to_the_fine_reference() {
         };
         let seeds = 0..N;
         let a: Vec<_> = seeds.clone().map(|s| land(&coarse, s).unwrap()).collect();
-        for (name, c, same_aircraft, max_flips, stop_tol, q_tol, median_tol, m_tol) in [
+        for (name, c, same_aircraft, max_flips, stop_tol, cap, q_tol, median_tol, m_tol) in [
             (
                 "fine coupling",
                 fine_coupling,
                 true,
                 3,
                 0.02,
+                0.05,
                 0.01,
                 0.003,
                 0.1,
@@ -410,6 +414,7 @@ fn coarse_coupling_converges_to_the_fine_reference() {
                 false,
                 3,
                 0.08,
+                0.20,
                 0.08,
                 0.025,
                 0.12,
@@ -455,6 +460,13 @@ fn coarse_coupling_converges_to_the_fine_reference() {
                 let dt = (x.capture_time_s.unwrap() - y.capture_time_s.unwrap()).abs();
                 let ds = (x.stop_x_m - y.stop_x_m).abs();
                 ds_all.push(ds);
+                assert!(
+                    ds < cap,
+                    "Hs {hs} {name} seed {}: |Δ stop| {ds} m (capture {} vs {} s) beyond the per-seed cap {cap} m",
+                    x.seed,
+                    x.capture_time_s.unwrap(),
+                    y.capture_time_s.unwrap()
+                );
                 if same_aircraft && dt < 1e-6 {
                     n_same += 1;
                     d_same = d_same.max(ds);
