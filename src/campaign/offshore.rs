@@ -441,12 +441,12 @@ mod tests {
     /// A gust at the approach start that the aircraft model refuses is a
     /// failed sample named `approach_wind`, not an error ending the
     /// campaign; `elektrail land` refuses the same inputs as an input error.
-    /// Which sample it is depends on the realisation of the turbulence (the
-    /// default campaign's sample 66062, W₂₀ 14.9 m/s, with the polar normals;
-    /// 53196, 13.9 m/s, with the ziggurat's), so the test takes the first
-    /// refused one among the default campaign's windiest landings within
-    /// the W₂₀ limit (a statement about the distribution: near the limit
-    /// some gust at the start is refused).
+    /// Which sample it is depends on the realisation of the turbulence (it
+    /// moves whenever the normal sampler or the seeding changes), so the
+    /// test names no sample: it searches the default campaign's 400 windiest
+    /// landings within the W₂₀ limit for the first refused one (a statement
+    /// about the distribution: near the limit some gust at the start is
+    /// refused) and prints its index and W₂₀.
     #[test]
     fn a_refused_approach_is_a_failed_sample() {
         let s = Scenario::default_scenario();
