@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ElektRail"
-  guid="{ab4af457-1892-7481-45fc-36e47f260b48}"
+  guid="{aa75d621-4cb3-b9ea-aaa3-a52440decdd5}"
   description="ElektRail carriage with bungee launch-and-landing boosters (Mueller et al., Energies 2022, 15, 2502): one landing or take-off on the rail, phases switched at events located inside each step"
   version="0.1.0"
   generationTool="elektrail-fmu 0.1.0"
@@ -441,8 +441,8 @@
       <Real unit="m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="rail.heading" valueReference="146" description="Landing mode: rail axis heading on the deck, as PlatformMotion rail.heading" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-10" max="10" start="0"/>
+    <ScalarVariable name="rail.heading" valueReference="146" description="Landing mode: rail axis heading on the deck, as PlatformMotion rail.heading (within +-2 pi)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 94 -->
     <ScalarVariable name="landing.result" valueReference="160" description="Landing mode: 0 running, 1 success, 2 failed (the record&apos;s result once the carriage has stopped or the landing has ended)" causality="output" variability="discrete" initial="calculated">

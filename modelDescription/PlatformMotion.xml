@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="PlatformMotion"
-  guid="{1a47b41a-7d2e-b3e4-7014-fe01b406a6da}"
+  guid="{e266b32b-914e-2bc1-8cc6-e62c75e92b5f}"
   description="Floating-platform motion in a seeded JONSWAP sea (DNV-RP-C205) and the kinematics of a rail on its deck, outputs named like ElektRail&apos;s deck.* inputs"
   version="0.1.0"
   generationTool="elektrail-fmu 0.1.0"
@@ -76,8 +76,8 @@
       <Real unit="1" min="0" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="sea.heading" valueReference="4" description="Wave propagation direction relative to the platform x axis (0: waves travel towards +x; long-crested)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0"/>
+    <ScalarVariable name="sea.heading" valueReference="4" description="Wave propagation direction relative to the platform x axis (0: waves travel towards +x; long-crested); within +-1e6 rad, the portable sin/cos&apos;s accurate range, used as given (not reduced)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="sea.seed" valueReference="5" description="RNG seed of the wave phases and frequencies, &gt;= 0 (same seed: bit-identical motion on any machine)" causality="parameter" variability="fixed" initial="exact">
@@ -104,8 +104,8 @@
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="rail.heading" valueReference="11" description="Rail axis heading on the deck, anticlockwise from platform x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0"/>
+    <ScalarVariable name="rail.heading" valueReference="11" description="Rail axis heading on the deck, anticlockwise from platform x, within +-2 pi" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="sea.landing_seed" valueReference="12" description="-1 (default): unused, the phases are drawn from sea.seed. S &gt;= 0: the sea of elektrail land --seed S (phases drawn from elektrail_offshore::Seeds::split(S).sea, as the landing draws them; sea.seed is then ignored); ignored when sea.landing_seed_u64 is non-empty" causality="parameter" variability="fixed" initial="exact">

@@ -159,7 +159,7 @@ fn finite(name: &str, v: f64) -> Result<f64, CliError> {
 
 /// `--wave-heading DEG` in radians: any finite number of degrees, reduced
 /// into [−360°, 360°] first when beyond (`%`, exact), so the radians are
-/// within the ±2π the library accepts for `mean_direction_rad`; a heading
+/// within ±2π (the library accepts ±1e6 rad for `mean_direction_rad`); a heading
 /// within ±360° converts as it always did (the same bits in a record).
 fn wave_heading_rad(deg: f64) -> Result<f64, CliError> {
     let d = finite("wave-heading", deg)?;

@@ -179,6 +179,13 @@ fn cos_poly(r: f64) -> f64 {
     (1.0 - hr2) + r2 * r2 * p
 }
 
+/// Largest |x| [rad] for which [`sin_cos`] keeps its accuracy (module doc):
+/// `PIO2_1` has 31 significant bits, so k·PIO2_1 is exact for |k| < 2²², i.e.
+/// |x| < 2²² π/2 ≈ 6.6e6 rad; 1e6 rad is the range the unit test checks
+/// (`sin_cos_match_std`, within 2e-15 (1 + 1e-11 |x|) of `std`). Angles given
+/// as inputs (the sea's mean direction) are bounded by it.
+pub const SIN_COS_MAX_ARG: f64 = 1.0e6;
+
 /// Portable `(sin x, cos x)`.
 pub fn sin_cos(x: f64) -> (f64, f64) {
     if !x.is_finite() {
@@ -279,6 +286,19 @@ mod tests {
                 "cos({x})"
             );
             x += 0.3711;
+        }
+        // up to SIN_COS_MAX_ARG (and its ends)
+        for i in 0..=20_000 {
+            for x in [
+                SIN_COS_MAX_ARG - 37.1 * i as f64,
+                -SIN_COS_MAX_ARG + 41.3 * i as f64,
+                4.0e5 + 29.9 * i as f64,
+            ] {
+                let (s, c) = sin_cos(x);
+                let tol = 2e-15 * (1.0 + x.abs() * 1e-11);
+                assert!((s - x.sin()).abs() < tol, "sin({x})");
+                assert!((c - x.cos()).abs() < tol, "cos({x})");
+            }
         }
     }
 }

@@ -262,14 +262,17 @@ fn bins(cum: &[f64], m0: f64, n: usize, lambda: f64) -> Vec<Bin> {
 /// The sea's mean direction and the synthesis band of `cfg`: the band
 /// [ω_lo, ω_hi] of the synthesis (validated).
 pub(crate) fn check_sea(sea: &SeaState, cfg: &SynthesisConfig) -> Result<(f64, f64)> {
-    // ±2π like the platform and rail headings: the portable sin/cos's
-    // reduction is exact there, and a direction is only defined modulo 2π
-    // (the CLI reduces degrees beyond ±360° before converting)
+    // Within the range where the portable sin/cos keeps its accuracy
+    // (fmath::SIN_COS_MAX_ARG, 1e6 rad), not ±2π: the angle is used as given
+    // (no reduction, which would change the last bits), so a record an older
+    // binary wrote with any direction in that range (e.g. `--wave-heading
+    // 720`, 4π) replays bit for bit; 1e300 rad (the angle lost) is refused.
+    // The CLI reduces degrees beyond ±360° before converting.
     check(
         "mean_direction_rad",
         sea.mean_direction_rad,
-        "-2π <= mean_direction_rad <= 2π",
-        sea.mean_direction_rad.abs() <= std::f64::consts::TAU,
+        "-1e6 <= mean_direction_rad <= 1e6",
+        sea.mean_direction_rad.abs() <= crate::fmath::SIN_COS_MAX_ARG,
     )?;
     let (lo, hi) = cfg
         .omega_range

@@ -567,9 +567,11 @@ fn huge_periods_and_headings_are_refused_by_name() {
     PlatformMotion::new(c).unwrap();
 }
 
-/// Harden (issue 13 leftovers): the sea's mean direction is bounded like the
-/// headings (±2π; it was only checked finite, so 1e300 rad lost the angle in
-/// the portable sin/cos), and a parametric mode's static gain to [0, 10]
+/// Harden (issue 13 leftovers): the sea's mean direction is bounded to the
+/// range where the portable sin/cos keeps its accuracy (±1e6 rad,
+/// `fmath::SIN_COS_MAX_ARG`; it was only checked finite, so 1e300 rad lost
+/// the angle; review 6 F1: not ±2π, which refused records older binaries
+/// wrote with `--wave-heading 720`, 4π), and a parametric mode's static gain to [0, 10]
 /// (1e300 moved the deck by 1e300 m: a meaningless failed landing). Both are
 /// refused by name, with the value in exponent form.
 #[test]
@@ -582,17 +584,43 @@ fn sea_direction_and_static_gain_are_bounded() {
         let e = PlatformMotion::new(c).unwrap_err().to_string();
         assert!(e.contains(what), "{e}");
     };
+    assert_eq!(wave_motion::fmath::SIN_COS_MAX_ARG, 1e6);
     for (d, shown) in [
         (1e300, "1e300"),
         (-1e300, "-1e300"),
-        (std::f64::consts::TAU + 1e-9, "6.283185308179586"),
+        (1e6 + 0.5, "1000000.5"),
+        (f64::INFINITY, "inf"),
     ] {
         let mut c = base.clone();
         c.sea.mean_direction_rad = d;
         refused(
             c,
-            &format!("mean_direction_rad = {shown}: allowed -2π <= mean_direction_rad <= 2π"),
+            &format!("mean_direction_rad = {shown}: allowed -1e6 <= mean_direction_rad <= 1e6"),
         );
+    }
+    // what older binaries wrote for --wave-heading 720 / -1080 replays: the
+    // angle is used as given (not reduced), within ulps of the reduced one
+    let motion = |d: f64| {
+        let mut c = base.clone();
+        c.sea.mean_direction_rad = d;
+        let s = PlatformMotion::new(c).unwrap().sample(7.3);
+        (s.motion.disp[2], s.motion.disp[4])
+    };
+    let (h0, p0) = motion(0.7);
+    for d in [
+        0.7 + 2.0 * std::f64::consts::TAU,
+        0.7 - 3.0 * std::f64::consts::TAU,
+    ] {
+        let (h, p) = motion(d);
+        assert!(
+            (h - h0).abs() < 1e-9 && (p - p0).abs() < 1e-9,
+            "{d}: {h} {p} vs {h0} {p0}"
+        );
+    }
+    for d in [-1e6, 1e6] {
+        let mut c = base.clone();
+        c.sea.mean_direction_rad = d;
+        PlatformMotion::new(c).unwrap();
     }
     for (g, shown) in [(1e300, "1e300"), (10.5, "10.5"), (-1e-300, "-1e-300")] {
         for dof in 0..3 {
