@@ -471,7 +471,8 @@ fn turbulence_failures(st: &TurbulenceStats) -> Vec<String> {
     // 0.9-quantiles over the seeds at ≈ 1.5 × measured (seeds 0–399, polar
     // normals: |y| over the last 100 m 0.316 m, |z| at capture 0.349 m,
     // peak |a| 7.53 m/s², worst single seed 10.47 m/s²; 100 seeds: 0.291 m,
-    // 0.380 m, 7.56 m/s²), so another realisation passes and a lateral loop
+    // 0.380 m, 7.56 m/s²; ziggurat normals, 400 seeds: 0.333 m, 0.318 m,
+    // 7.64 m/s²), so another realisation passes and a lateral loop
     // that has lost its damping or half its course gain does not.
     if st.q90_y_final > 0.47 {
         v.push(format!(
@@ -508,7 +509,8 @@ fn turbulence_failures(st: &TurbulenceStats) -> Vec<String> {
 /// (statements: [`turbulence_failures`]); then the same statements must
 /// fail for a broken speed hold (k_V 0.5 → 0.02 1/s), for doubled
 /// turbulence (σ_w 1 → 2 m/s) and for a halved course gain (k_χ 1 → 0.5
-/// 1/s: 0.9-quantile of |y| over the last 100 m 0.62 m against the bound
+/// 1/s: 0.9-quantile of |y| over the last 100 m 0.62 m (polar), 0.65 m
+/// (ziggurat) against the bound
 /// 0.47 m), 100 seeds each. Not caught (review 6 F2, measured over seeds
 /// 0–399 with the polar normals, 0.9-quantiles of |y| last 100 m / |z| at
 /// capture / peak |a|): default 0.316 m / 0.349 m / 7.53 m/s²; k_y halved

@@ -266,7 +266,8 @@ pub(crate) fn check_sea(sea: &SeaState, cfg: &SynthesisConfig) -> Result<(f64, f
     // (fmath::SIN_COS_MAX_ARG, 1e6 rad), not ±2π: the angle is used as given
     // (no reduction, which would change the last bits), so a record an older
     // binary wrote with any direction in that range (e.g. `--wave-heading
-    // 720`, 4π) replays bit for bit; 1e300 rad (the angle lost) is refused.
+    // 720`, 4π) is accepted and its sea synthesised from the same angle;
+    // 1e300 rad (the angle lost) is refused.
     // The CLI reduces degrees beyond ±360° before converting.
     check(
         "mean_direction_rad",

@@ -598,7 +598,7 @@ fn sea_direction_and_static_gain_are_bounded() {
             &format!("mean_direction_rad = {shown}: allowed -1e6 <= mean_direction_rad <= 1e6"),
         );
     }
-    // what older binaries wrote for --wave-heading 720 / -1080 replays: the
+    // what older binaries wrote for --wave-heading 720 / -1080 is accepted: the
     // angle is used as given (not reduced), within ulps of the reduced one
     let motion = |d: f64| {
         let mut c = base.clone();
