@@ -6,7 +6,7 @@
 //! rand_distr's `StandardNormal`) covers the half density e^{−x²/2} with 255
 //! equal-area rectangles and a base strip of the same area V that holds the
 //! tail beyond R. One 64-bit word gives the layer (its low 8 bits) and a
-//! signed uniform (its upper 52 bits); ≈ 98.8 % of the draws are accepted at
+//! signed uniform (its upper 52 bits); ≈ 98.5 % of the draws are accepted at
 //! once (|x| inside the layer's inner rectangle, a compare and a multiply),
 //! the rest take the exact wedge test with e^{−x²/2} or, in the base layer
 //! beyond R, Marsaglia's exact tail method. Exact in distribution (up to the
