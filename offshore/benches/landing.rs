@@ -187,8 +187,8 @@ fn coupling_spec(spec: &str) -> elektrail_offshore::Coupling {
     c
 }
 
-/// `--dump N`: records and traces as JSON lines.
-fn dump(n: u64, traces: bool) {
+/// The bench's scenarios and the barge at Hs 4 m (the evidence runs' fourth case).
+fn scenarios_and_barge_hs4() -> Vec<(&'static str, LandingInputs)> {
     let mut sc = scenarios();
     sc.push((
         "barge_hs4_tp8",
@@ -197,6 +197,12 @@ fn dump(n: u64, traces: bool) {
             ..LandingInputs::default()
         },
     ));
+    sc
+}
+
+/// `--dump N`: records and traces as JSON lines.
+fn dump(n: u64, traces: bool) {
+    let sc = scenarios_and_barge_hs4();
     for (name, inp) in &sc {
         for s in 0..n {
             if !traces {
@@ -239,14 +245,7 @@ fn dump(n: u64, traces: bool) {
 fn compare(a: &str, b: &str, seeds: u64, only: &str) {
     let (ca, cb) = (coupling_spec(a), coupling_spec(b));
     println!("compare A = {a} vs B = {b}, seeds 0..{seeds}");
-    let mut sc = scenarios();
-    sc.push((
-        "barge_hs4_tp8",
-        LandingInputs {
-            sea: Some(sea(4.0, PlatformPreset::Barge)),
-            ..LandingInputs::default()
-        },
-    ));
+    let sc = scenarios_and_barge_hs4();
     for (name, inp) in sc.iter().filter(|s| s.0.contains(only)) {
         let (mut ia, mut ib) = (inp.clone(), inp.clone());
         ia.coupling = ca;
