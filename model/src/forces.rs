@@ -183,13 +183,30 @@ pub fn forces(
 }
 
 /// (sin θ, cos θ) of the rail pitch θ = `env.pitch` [rad] as [`forces`] uses
-/// them; fixed ground (θ = 0, the common case) without trigonometry.
+/// them; fixed ground (θ = 0, the common case) without trigonometry. The
+/// last pitch's pair is kept per thread: a coupling step holds one pitch
+/// over the carriage's segment, its outputs and the motor command, which
+/// all ask for it (the same values, so the same bits).
 pub fn pitch_sin_cos(pitch: f64) -> (f64, f64) {
-    if pitch == 0.0 {
-        (0.0, 1.0)
-    } else {
-        pitch.sin_cos()
+    use std::cell::Cell;
+    thread_local! {
+        // (θ bits, (sin θ, cos θ)); the initial key, +0, is answered above
+        static LAST: Cell<(u64, (f64, f64))> = const { Cell::new((0, (0.0, 1.0))) };
     }
+    if pitch == 0.0 {
+        return (0.0, 1.0);
+    }
+    let bits = pitch.to_bits();
+    LAST.with(|l| {
+        let (k, sc) = l.get();
+        if k == bits {
+            sc
+        } else {
+            let sc = pitch.sin_cos();
+            l.set((bits, sc));
+            sc
+        }
+    })
 }
 
 /// [`forces`] with `(sin θ, cos θ)` = [`pitch_sin_cos`]`(env.pitch)` given:

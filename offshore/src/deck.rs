@@ -20,7 +20,7 @@
 //! interface point; x along the mean rail axis, y left, z up).
 
 use wave_motion::{
-    rail_kinematics, PlatformMotion, RailConfig, RailKinematics, RigidMotion, RigidSeries,
+    rail_kinematics_sc, PlatformMotion, RailConfig, RailKinematics, RigidMotion, RigidSeries,
 };
 
 /// Quintic Hermite basis and its first two derivatives at s ∈ [0, 1]:
@@ -167,16 +167,15 @@ impl DeckSampler {
         // u ≥ 0 (NaN → 0 by the max): truncation is ⌊u⌋ without libm's floor
         let k = (u as usize).min(10_000_000);
         let s = (u - k as f64).clamp(0.0, 1.0);
-        let poly = match self.interval {
-            Some((ki, p)) if ki == k => p,
-            _ => {
-                let (a, b) = (self.node(k), self.node(k + 1));
-                let p = Hermite5::new(&a, &b, self.node_s);
-                self.interval = Some((k, p));
-                p
-            }
-        };
-        let out = poly.at(s);
+        // the interval's polynomial in place (≈ 0.7 kB: not copied per call)
+        if !matches!(self.interval, Some((ki, _)) if ki == k) {
+            let (a, b) = (self.node(k), self.node(k + 1));
+            self.interval = Some((k, Hermite5::new(&a, &b, self.node_s)));
+        }
+        let out = self
+            .interval
+            .as_ref()
+            .map_or_else(RigidMotion::default, |(_, poly)| poly.at(s));
         self.last = Some((t, out));
         out
     }
@@ -261,6 +260,54 @@ pub struct RailGeometry {
     pub x_capture: f64,
     /// Height of the interface point above the rail [m].
     pub interface_height_m: f64,
+    /// sin/cos of the rail's axis heading, kept with the heading they are of
+    /// (recomputed by [`DeckPoint::at`] if `rail.axis_heading_rad` changed).
+    pub heading_trig: HeadingTrig,
+}
+
+impl RailGeometry {
+    /// The geometry of `rail` with the capture zone at rail x `x_capture`
+    /// [m] and the interface `interface_height_m` [m] above the rail.
+    pub fn new(rail: RailConfig, x_capture: f64, interface_height_m: f64) -> Self {
+        Self {
+            rail,
+            x_capture,
+            interface_height_m,
+            heading_trig: HeadingTrig::of(rail.axis_heading_rad),
+        }
+    }
+}
+
+/// (sin ψ, cos ψ) of a rail axis heading ψ [rad] as [`DeckPoint::at`] uses
+/// them (libm's for the frame-A rotation, `wave_motion::fmath`'s for the
+/// rail kinematics), computed once per geometry instead of per deck point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HeadingTrig {
+    /// ψ [rad] they are of.
+    psi: f64,
+    libm: (f64, f64),
+    portable: (f64, f64),
+}
+
+impl HeadingTrig {
+    /// The sines and cosines of `psi` [rad].
+    pub fn of(psi: f64) -> Self {
+        Self {
+            psi,
+            libm: psi.sin_cos(),
+            portable: wave_motion::fmath::sin_cos(psi),
+        }
+    }
+
+    /// Those of `psi`: the kept ones if `psi` is the heading they are of
+    /// (bit for bit), else computed.
+    fn for_heading(&self, psi: f64) -> Self {
+        if self.psi.to_bits() == psi.to_bits() {
+            *self
+        } else {
+            Self::of(psi)
+        }
+    }
 }
 
 /// Deck quantities at the carriage, one instant.
@@ -287,19 +334,20 @@ impl DeckPoint {
     /// `wave_motion::deck`.
     pub fn at(g: &RailGeometry, m: &RigidMotion, x: f64, v: f64) -> Self {
         let s = x - g.x_capture;
-        let (sn, cs) = g.rail.axis_heading_rad.sin_cos();
+        let trig = g.heading_trig.for_heading(g.rail.axis_heading_rad);
+        let (sn, cs) = trig.libm;
         let moved = RailConfig {
             x_m: g.rail.x_m + s * cs,
             y_m: g.rail.y_m + s * sn,
             ..g.rail
         };
-        let mut rail = rail_kinematics(&moved, m);
+        let mut rail = rail_kinematics_sc(&moved, m, trig.portable);
         rail.accel_normal -= 2.0 * rail.pitch_rate_rad_s * v;
         let ifc = RailConfig {
             z_m: moved.z_m + g.interface_height_m,
             ..moved
         };
-        let k = rail_kinematics(&ifc, m);
+        let k = rail_kinematics_sc(&ifc, m, trig.portable);
         // body/earth components → A (rail axes at the mean heading)
         let to_a = |u: [f64; 3]| [u[0] * cs + u[1] * sn, -u[0] * sn + u[1] * cs, u[2]];
         let d = to_a(k.displacement_m);
@@ -424,18 +472,49 @@ mod tests {
         assert!(sparse.n_synthesised < 100 && full.n_synthesised == 4000);
     }
 
+    /// The kept heading sines are those of the geometry's heading, also
+    /// after the heading was changed in place (then recomputed).
+    #[test]
+    fn kept_heading_trig_is_the_headings() {
+        let rail = RailConfig {
+            x_m: 10.0,
+            y_m: 2.0,
+            z_m: 12.0,
+            axis_heading_rad: 0.3,
+        };
+        let mut m = RigidMotion::default();
+        (m.disp[3], m.disp[4], m.disp[5]) = (0.01, 0.02, -0.015);
+        (m.vel[3], m.vel[4], m.acc[0]) = (0.003, -0.01, 0.2);
+        let mut g = RailGeometry::new(rail, 9.0, 1.0);
+        let fresh = RailGeometry::new(
+            RailConfig {
+                axis_heading_rad: -1.1,
+                ..rail
+            },
+            9.0,
+            1.0,
+        );
+        g.rail.axis_heading_rad = -1.1;
+        assert_eq!(
+            DeckPoint::at(&g, &m, 14.0, 20.0),
+            DeckPoint::at(&fresh, &m, 14.0, 20.0)
+        );
+        assert_ne!(g.heading_trig, fresh.heading_trig);
+        assert_eq!(fresh.heading_trig, HeadingTrig::of(-1.1));
+    }
+
     #[test]
     fn lever_arm_moves_with_the_carriage() {
-        let g = RailGeometry {
-            rail: RailConfig {
+        let g = RailGeometry::new(
+            RailConfig {
                 x_m: 10.0,
                 y_m: 0.0,
                 z_m: 12.0,
                 axis_heading_rad: 0.0,
             },
-            x_capture: 9.0,
-            interface_height_m: 1.0,
-        };
+            9.0,
+            1.0,
+        );
         let mut m = RigidMotion::default();
         m.disp[4] = 0.02; // pitch: +along end down
         m.vel[4] = 0.01;

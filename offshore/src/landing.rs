@@ -150,11 +150,7 @@ impl<S: RigidMotionSource> Platform<S> {
     ) -> Self {
         Self {
             sampler,
-            geom: RailGeometry {
-                rail,
-                x_capture,
-                interface_height_m,
-            },
+            geom: RailGeometry::new(rail, x_capture, interface_height_m),
             last: None,
         }
     }

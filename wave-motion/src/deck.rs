@@ -131,8 +131,18 @@ impl RailKinematics {
 
 /// Rail kinematics from the platform motion (linear, small angles).
 pub fn rail_kinematics(rail: &RailConfig, m: &RigidMotion) -> RailKinematics {
+    rail_kinematics_sc(rail, m, fmath::sin_cos(rail.axis_heading_rad))
+}
+
+/// [`rail_kinematics`] with `(sin ψ, cos ψ)` of the rail's axis heading
+/// given: they must be `fmath::sin_cos(rail.axis_heading_rad)` (the same
+/// values, so the same bits); for a caller that evaluates one rail many times.
+pub fn rail_kinematics_sc(
+    rail: &RailConfig,
+    m: &RigidMotion,
+    (s, c): (f64, f64),
+) -> RailKinematics {
     let r = (rail.x_m, rail.y_m, rail.z_m);
-    let (s, c) = fmath::sin_cos(rail.axis_heading_rad);
     let d = point(&m.disp, r);
     let v = point(&m.vel, r);
     let a = point(&m.acc, r);

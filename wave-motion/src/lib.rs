@@ -51,7 +51,7 @@ mod table;
 pub mod validity;
 
 pub use complex::Complex;
-pub use deck::{rail_kinematics, RailConfig, RailKinematics, RigidMotion};
+pub use deck::{rail_kinematics, rail_kinematics_sc, RailConfig, RailKinematics, RigidMotion};
 pub use error::{Result, WaveError};
 pub use hydro::{HydroDb, Mat6, RaoGridOptions};
 pub use platform::{
