@@ -9,44 +9,149 @@
 
 #![allow(clippy::excessive_precision)]
 
+/// Two `f64` lanes with lane-wise IEEE-754 `+ − ×` (SSE2 on x86-64, part of
+/// its baseline; plain scalars elsewhere): each lane gets exactly the bits
+/// the same scalar operation gives, so code on lanes is bit-identical to the
+/// scalar code it replaces, on every platform.
+#[cfg(target_arch = "x86_64")]
+mod lanes {
+    use core::arch::x86_64::{
+        __m128d, _mm_add_pd, _mm_cvtsd_f64, _mm_mul_pd, _mm_set1_pd, _mm_set_pd, _mm_sub_pd,
+        _mm_unpackhi_pd,
+    };
+
+    #[derive(Clone, Copy)]
+    pub struct F2(__m128d);
+
+    impl F2 {
+        #[inline(always)]
+        pub fn new(lo: f64, hi: f64) -> Self {
+            // SAFETY: SSE2 is part of the x86-64 baseline (every x86-64 CPU has it).
+            F2(unsafe { _mm_set_pd(hi, lo) })
+        }
+        #[inline(always)]
+        pub fn splat(v: f64) -> Self {
+            // SAFETY: as in `new`.
+            F2(unsafe { _mm_set1_pd(v) })
+        }
+        #[inline(always)]
+        pub fn lanes(self) -> (f64, f64) {
+            // SAFETY: as in `new`.
+            unsafe {
+                (
+                    _mm_cvtsd_f64(self.0),
+                    _mm_cvtsd_f64(_mm_unpackhi_pd(self.0, self.0)),
+                )
+            }
+        }
+    }
+
+    impl core::ops::Add for F2 {
+        type Output = F2;
+        #[inline(always)]
+        fn add(self, o: F2) -> F2 {
+            // SAFETY: as in `new`.
+            F2(unsafe { _mm_add_pd(self.0, o.0) })
+        }
+    }
+    impl core::ops::Sub for F2 {
+        type Output = F2;
+        #[inline(always)]
+        fn sub(self, o: F2) -> F2 {
+            // SAFETY: as in `new`.
+            F2(unsafe { _mm_sub_pd(self.0, o.0) })
+        }
+    }
+    impl core::ops::Mul for F2 {
+        type Output = F2;
+        #[inline(always)]
+        fn mul(self, o: F2) -> F2 {
+            // SAFETY: as in `new`.
+            F2(unsafe { _mm_mul_pd(self.0, o.0) })
+        }
+    }
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+mod lanes {
+    #[derive(Clone, Copy)]
+    pub struct F2(f64, f64);
+
+    impl F2 {
+        #[inline(always)]
+        pub fn new(lo: f64, hi: f64) -> Self {
+            F2(lo, hi)
+        }
+        #[inline(always)]
+        pub fn splat(v: f64) -> Self {
+            F2(v, v)
+        }
+        #[inline(always)]
+        pub fn lanes(self) -> (f64, f64) {
+            (self.0, self.1)
+        }
+    }
+
+    impl core::ops::Add for F2 {
+        type Output = F2;
+        #[inline(always)]
+        fn add(self, o: F2) -> F2 {
+            F2(self.0 + o.0, self.1 + o.1)
+        }
+    }
+    impl core::ops::Sub for F2 {
+        type Output = F2;
+        #[inline(always)]
+        fn sub(self, o: F2) -> F2 {
+            F2(self.0 - o.0, self.1 - o.1)
+        }
+    }
+    impl core::ops::Mul for F2 {
+        type Output = F2;
+        #[inline(always)]
+        fn mul(self, o: F2) -> F2 {
+            F2(self.0 * o.0, self.1 * o.1)
+        }
+    }
+}
+
+use lanes::F2;
+
+/// The nested Taylor factors of sin (lane 0) and cos (lane 1), innermost
+/// first: level k maps t to 1 − z c_k t (z = x²). sin is to x¹⁵, cos to
+/// x¹⁶: sin has one level fewer, so its innermost c is 0 (1 − z·0·1 = 1
+/// exactly) and its next level computes 1 − z/210 exactly as the innermost
+/// factor of the scalar series would.
+const SIN_COS_LEVELS: [(f64, f64); 8] = [
+    (0.0, 1.0 / 240.0),
+    (1.0 / 210.0, 1.0 / 182.0),
+    (1.0 / 156.0, 1.0 / 132.0),
+    (1.0 / 110.0, 1.0 / 90.0),
+    (1.0 / 72.0, 1.0 / 56.0),
+    (1.0 / 42.0, 1.0 / 30.0),
+    (1.0 / 20.0, 1.0 / 12.0),
+    (1.0 / 6.0, 0.5),
+];
+
 /// (sin x, cos x).
+///
+/// |x| ≤ 0.8: the Taylor series to x¹⁵ / x¹⁶ (remainder < 1e-16 at |x| =
+/// 0.8), nested, sin and cos evaluated side by side on two lanes (the same
+/// operations, hence the same bits, as the scalar nesting
+/// x (1 − z/6 (1 − z/20 (… (1 − z/210)))) and 1 − z/2 (1 − z/12 (… (1 − z/240)))).
 #[inline]
+#[allow(clippy::neg_cmp_op_on_partial_ord)] // one comparison for "larger, or NaN"
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    if x.is_nan() || x.abs() > 0.8 {
+    if !(x.abs() <= 0.8) {
         return wave_motion::fmath::sin_cos(x);
     }
-    let z = x * x;
-    // Taylor to x¹⁵ / x¹⁶, nested: remainder < 1e-16 at |x| = 0.8.
-    let s = x
-        * (1.0
-            - z * (1.0 / 6.0)
-                * (1.0
-                    - z * (1.0 / 20.0)
-                        * (1.0
-                            - z * (1.0 / 42.0)
-                                * (1.0
-                                    - z * (1.0 / 72.0)
-                                        * (1.0
-                                            - z * (1.0 / 110.0)
-                                                * (1.0
-                                                    - z * (1.0 / 156.0)
-                                                        * (1.0 - z * (1.0 / 210.0))))))));
-    let c = 1.0
-        - z * 0.5
-            * (1.0
-                - z * (1.0 / 12.0)
-                    * (1.0
-                        - z * (1.0 / 30.0)
-                            * (1.0
-                                - z * (1.0 / 56.0)
-                                    * (1.0
-                                        - z * (1.0 / 90.0)
-                                            * (1.0
-                                                - z * (1.0 / 132.0)
-                                                    * (1.0
-                                                        - z * (1.0 / 182.0)
-                                                            * (1.0 - z * (1.0 / 240.0))))))));
-    (s, c)
+    let z = F2::splat(x * x);
+    let one = F2::splat(1.0);
+    let mut t = one;
+    for (cs, cc) in SIN_COS_LEVELS {
+        t = one - z * F2::new(cs, cc) * t;
+    }
+    (t * F2::new(x, 1.0)).lanes()
 }
 
 /// atan t for |t| ≤ 0.3 (series to t²⁷, remainder < 3e-16).
@@ -134,6 +239,87 @@ pub fn asin(s: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The scalar nesting [`sin_cos`] replaced (its reference, bit for bit).
+    fn sin_cos_scalar(x: f64) -> (f64, f64) {
+        if x.is_nan() || x.abs() > 0.8 {
+            return wave_motion::fmath::sin_cos(x);
+        }
+        let z = x * x;
+        let s = x
+            * (1.0
+                - z * (1.0 / 6.0)
+                    * (1.0
+                        - z * (1.0 / 20.0)
+                            * (1.0
+                                - z * (1.0 / 42.0)
+                                    * (1.0
+                                        - z * (1.0 / 72.0)
+                                            * (1.0
+                                                - z * (1.0 / 110.0)
+                                                    * (1.0
+                                                        - z * (1.0 / 156.0)
+                                                            * (1.0 - z * (1.0 / 210.0))))))));
+        let c = 1.0
+            - z * 0.5
+                * (1.0
+                    - z * (1.0 / 12.0)
+                        * (1.0
+                            - z * (1.0 / 30.0)
+                                * (1.0
+                                    - z * (1.0 / 56.0)
+                                        * (1.0
+                                            - z * (1.0 / 90.0)
+                                                * (1.0
+                                                    - z * (1.0 / 132.0)
+                                                        * (1.0
+                                                            - z * (1.0 / 182.0)
+                                                                * (1.0 - z * (1.0 / 240.0))))))));
+        (s, c)
+    }
+
+    #[test]
+    fn lanes_give_the_scalar_series_bits() {
+        let mut x = 0.0f64;
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let check = |x: f64| {
+            let (a, b) = (sin_cos(x), sin_cos_scalar(x));
+            assert!(
+                a.0.to_bits() == b.0.to_bits() && a.1.to_bits() == b.1.to_bits()
+                    || (a.0.is_nan() && b.0.is_nan()),
+                "sin_cos({x:e}): {a:?} vs {b:?}"
+            );
+        };
+        // a fine sweep, random arguments, the edges and special values
+        while x <= 1.0 {
+            check(x);
+            check(-x);
+            x += 1e-6;
+        }
+        for _ in 0..1_000_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+            check(1.6 * u - 0.8);
+            check((u * 40.0 - 30.0).exp2().copysign(u - 0.5));
+        }
+        for x in [
+            0.8,
+            -0.8,
+            0.8f64.next_up(),
+            0.0,
+            -0.0,
+            f64::MIN_POSITIVE,
+            5e-324,
+            3.0,
+            -1e6,
+            f64::NAN,
+            f64::INFINITY,
+        ] {
+            check(x);
+        }
+    }
 
     fn ulps(a: f64, b: f64) -> f64 {
         (a - b).abs() / (f64::EPSILON * b.abs().max(1e-300))
