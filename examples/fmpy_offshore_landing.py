@@ -49,7 +49,7 @@ NS = {
 # landing.first_failed codes (docs/fmi-layer.md, "ElektRail landing mode")
 FIRST_FAILED = [None, "dx_m", "dy_m", "dvx_m_s", "sink_rate_m_s", "dz_m", "dyaw_rad", "dpitch_rad",
                 "droll_rad", "stop_x_m", "uav_accel_m_s2", "carriage_accel_m_s2", "cord_strain",
-                "never_synchronised", "stroke_unreachable"]
+                "never_synchronised", "stroke_unreachable", "time_limit"]
 RESULT = {1: "success", 2: "failed"}
 NOT_JUDGED = -1e300  # a margin the record holds as -inf (JSON null)
 # UavApproach outputs the tolerance needs, and the capture criteria in the

@@ -449,7 +449,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="landing.first_failed" valueReference="161" description="Landing mode: the record&apos;s first_failed: 0 none (or running), 1 dx_m, 2 dy_m, 3 dvx_m_s, 4 sink_rate_m_s, 5 dz_m, 6 dyaw_rad, 7 dpitch_rad, 8 droll_rad, 9 stop_x_m, 10 uav_accel_m_s2, 11 carriage_accel_m_s2, 12 cord_strain, 13 never_synchronised, 14 stroke_unreachable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="landing.first_failed" valueReference="161" description="Landing mode: the record&apos;s first_failed: 0 none (or running), 1 dx_m, 2 dy_m, 3 dvx_m_s, 4 sink_rate_m_s, 5 dz_m, 6 dyaw_rad, 7 dpitch_rad, 8 droll_rad, 9 stop_x_m, 10 uav_accel_m_s2, 11 carriage_accel_m_s2, 12 cord_strain, 13 never_synchronised, 14 stroke_unreachable, 15 time_limit" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 96 -->

@@ -131,6 +131,11 @@ pub enum Criterion {
     /// No BLLS stroke reaches the required rail-relative target speed before
     /// the deceleration trolley. An outcome, not a margin.
     StrokeUnreachable,
+    /// The landing reached `coupling.t_max_s` before it ended (the carriage
+    /// stopped, or no stroke plan): the approach, the carriage or (take-off)
+    /// the climb-out did not finish in the simulated time. An outcome, not
+    /// a margin.
+    TimeLimit,
 }
 
 impl Criterion {
@@ -182,6 +187,7 @@ impl Criterion {
             Criterion::CordElongation => "cord_strain",
             Criterion::NeverSynchronised => "never_synchronised",
             Criterion::StrokeUnreachable => "stroke_unreachable",
+            Criterion::TimeLimit => "time_limit",
         }
     }
 }

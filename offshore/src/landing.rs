@@ -273,25 +273,18 @@ pub(crate) fn fly<S: RigidMotionSource>(
     let mut shadow: Option<Aircraft> = None;
     let mut trace = Vec::new();
     let mut steps = 0usize;
-    let max_steps = (c.t_max_s / c.dt_window_s).ceil() as usize + 10;
+    // bounded by the simulated time (a landing still going at t_max_s is
+    // recorded as failed `time_limit`) and the work guard below
     loop {
         steps += 1;
         let t = ctl.time();
-        if steps > max_steps || t > c.t_max_s {
+        if t > c.t_max_s {
             break;
         }
         // the bound of the work whatever the schedule does (validate refuses
         // a coupling whose schedule asks for more: Coupling::landing_steps)
         if steps as f64 > crate::scenario::MAX_COUPLING_STEPS + 10.0 {
-            return Err(OffshoreError::input(
-                "coupling.t_max_s",
-                format!(
-                    "{steps} steps at t = {} s (step now {} s)",
-                    crate::error::Shown(t),
-                    crate::error::Shown(ctl.step_size())
-                ),
-                "<= 1e6 steps (bound of the work: coarsen a step or shorten t_max_s)",
-            ));
+            return Err(crate::scenario::too_many_steps(steps, t, ctl.step_size()));
         }
         let h = ctl.step_size();
         let t1 = t + h;

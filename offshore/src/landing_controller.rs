@@ -1336,9 +1336,16 @@ impl<S: RigidMotionSource> LandingController<S> {
         if let Some(c) = self.no_plan_reason {
             fails.push((t, c));
         }
+        // the simulated time ran out before the landing ended (the carriage
+        // stopped or no stroke plan): said so (pushed last, so that a
+        // criterion failed by the same instant comes first), not "never
+        // synchronised" or "not stopped within the rail"
+        // (`inputs`, not `self.inp`: `into_record` has taken those)
+        let out_of_time = t > inputs.coupling.t_max_s && !self.is_finished() && !self.aborted();
         if capture.is_none() {
             match judge.first_failed() {
                 Some(f) => fails.push(f),
+                None if out_of_time => {}
                 None => fails.push((t, Criterion::NeverSynchronised)),
             }
         }
@@ -1353,8 +1360,11 @@ impl<S: RigidMotionSource> LandingController<S> {
         }
         if cord_failed || peak_strain > p.e_max * (1.0 + 1e-12) {
             fails.push((t, Criterion::CordElongation));
-        } else if !finished_ok && r.is_some() {
+        } else if !finished_ok && r.is_some() && !out_of_time {
             fails.push((t, Criterion::StopWithinRail));
+        }
+        if out_of_time {
+            fails.push((t, Criterion::TimeLimit));
         }
         fails.sort_by(|a, b| a.0.total_cmp(&b.0));
         let first_failed = fails.first().map(|f| f.1.key().to_string());

@@ -255,15 +255,27 @@ fn simulate(
     let mut t_clear_sea = None;
     let z_msl =
         crate::landing::origin_height_m(&inp.wind, inp.sea.as_ref(), inp.interface.height_m);
-    // the bound LaunchInputs::validate checks (Coupling::launch_steps)
-    let max_steps = (c.t_max_s / h_rail) as usize + 10;
-    for _ in 0..max_steps {
+    // bounded by the simulated time (a take-off still going at t_max_s is
+    // recorded as failed `time_limit`) and the work guard below
+    let mut steps = 0usize;
+    let mut out_of_time = false;
+    loop {
+        steps += 1;
         let carriage_done = run.is_finished();
         let climb_done = release.as_ref().is_some_and(|r| t > r.0 + inp.climb_s);
-        if (carriage_done && (climb_done || release.is_none())) || t > c.t_max_s {
+        if carriage_done && (climb_done || release.is_none()) {
+            break;
+        }
+        if t > c.t_max_s {
+            out_of_time = true;
             break;
         }
         let h = if ac.is_some() { c.dt_s } else { h_rail };
+        // the bound of the work whatever the schedule does (validate refuses
+        // a coupling that asks for more: Coupling::launch_steps)
+        if steps as f64 > crate::scenario::MAX_COUPLING_STEPS + 10.0 {
+            return Err(crate::scenario::too_many_steps(steps, t, h));
+        }
         let t1 = t + h;
         // carriage (inputs at the step's midpoint)
         if !run.is_finished() {
@@ -431,7 +443,8 @@ fn simulate(
     margins.insert("cord_strain".into(), margin(peak_strain, p.e_max));
     let mut fails: Vec<(f64, &str)> = Vec::new();
     match &release {
-        None => fails.push((t, "release_airspeed_m_s")),
+        // (no lift-off by t_max_s: `time_limit` below)
+        None if !out_of_time => fails.push((t, "release_airspeed_m_s")),
         Some((tr, _, _, _)) if rel_air < v_req => fails.push((*tr, "release_airspeed_m_s")),
         _ => {}
     }
@@ -451,8 +464,13 @@ fn simulate(
     }
     if peak_strain > p.e_max * (1.0 + 1e-12) || run.phase == RunPhase::Failed {
         fails.push((t, "cord_strain"));
-    } else if !run.is_finished() {
+    } else if !run.is_finished() && !out_of_time {
         fails.push((t, "stop_x_m"));
+    }
+    // the simulated time ran out before the carriage stopped and the climb
+    // was followed for climb_s (last: a criterion failed by then comes first)
+    if out_of_time {
+        fails.push((t, crate::criteria::Criterion::TimeLimit.key()));
     }
     fails.sort_by(|a, b| a.0.total_cmp(&b.0));
     let first_failed = fails.first().map(|f| f.1.to_string());

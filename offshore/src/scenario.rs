@@ -323,6 +323,21 @@ impl StepBound {
 /// 212 MB CSV (wall clock on the shared 2-core machine).
 pub const MAX_COUPLING_STEPS: f64 = 1e6;
 
+/// The run-time guard's error of a landing or take-off loop that reached
+/// [`MAX_COUPLING_STEPS`] (+ 10) steps, `steps`, at time `t` [s] with the
+/// step `h` [s]: a schedule beyond what its bound counted.
+pub(crate) fn too_many_steps(steps: usize, t: f64, h: f64) -> OffshoreError {
+    OffshoreError::input(
+        "coupling.t_max_s",
+        format!(
+            "{steps} steps at t = {} s (step now {} s)",
+            Shown(t),
+            Shown(h)
+        ),
+        "<= 1e6 steps (bound of the work: coarsen a step or shorten t_max_s)",
+    )
+}
+
 /// Most deck-motion synthesis work a landing or take-off may be set up for,
 /// [`Coupling::max_deck_samples`] × `sea.synthesis.n_components` (an
 /// estimate: at full rate the deck is synthesised where it is sampled, not

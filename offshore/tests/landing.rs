@@ -587,3 +587,49 @@ fn wind_height_is_the_rail_height_above_the_sea() {
         "v_sync at sea {v_sea}, fixed ground with the wind at 6 m {v6}, at 10 m {v10}"
     );
 }
+
+/// Issue 13 leftovers (fix, item 1): the landing loop had its own cap,
+/// t_max_s / dt_window_s + 10 steps, which ended a landing early, without
+/// saying so, whenever dt_approach_s or dt_rail_s is below dt_window_s:
+/// a 1000 m approach at 1 ms steps stopped after 24 010 steps (24 s, the
+/// aircraft still 400 m out) and was recorded `never_synchronised`. Now
+/// only t_max_s (and the work guard) bound it: it lands.
+#[test]
+fn fine_approach_steps_are_not_cut_short() {
+    let mut inp = LandingInputs::calm_ideal();
+    inp.approach.distance_m = 1000.0;
+    inp.coupling.dt_approach_s = 1e-3;
+    inp.coupling.dt_window_s = 5e-3;
+    let (rec, trace) = land_with_trace(&inp, 1).unwrap();
+    assert_eq!(rec.result, Outcome::Success, "{:?}", rec.first_failed);
+    let t_end = trace.last().unwrap().t_s;
+    assert!(t_end > 40.0 && t_end < inp.coupling.t_max_s, "{t_end}");
+    assert!(trace.len() > 24_010, "{}", trace.len());
+}
+
+/// Issue 13 leftovers (fix, item 1): a landing still going at t_max_s is a
+/// failure that says so, `time_limit` (was `never_synchronised` when the
+/// aircraft had not arrived, `stop_x_m` when the carriage was still moving).
+/// A landing that ends within t_max_s is not affected.
+#[test]
+fn a_landing_out_of_time_fails_time_limit() {
+    let inp = LandingInputs::calm_ideal();
+    let done = land(&inp, 1).unwrap();
+    assert_eq!(done.result, Outcome::Success);
+    let capture = done.capture_time_s.unwrap();
+    // the aircraft has not arrived yet; the carriage is still decelerating
+    for (t_max, captured) in [(capture - 1.0, false), (capture + 0.3, true)] {
+        let mut i = inp.clone();
+        i.coupling.t_max_s = t_max;
+        let rec = land(&i, 1).unwrap();
+        assert_eq!(rec.result, Outcome::Failed);
+        assert_eq!(rec.first_failed.as_deref(), Some("time_limit"), "{t_max}");
+        assert_eq!(rec.capture_time_s.is_some(), captured, "{t_max}");
+    }
+    // ... and with time to spare the same landing as before
+    let mut i = inp.clone();
+    i.coupling.t_max_s = 60.0;
+    let rec = land(&i, 1).unwrap();
+    assert_eq!(rec.result, Outcome::Success);
+    assert_eq!(rec.stop_x_m, done.stop_x_m);
+}

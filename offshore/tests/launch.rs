@@ -96,3 +96,34 @@ fn bad_launch_input_is_named() {
     i.params.f_m = f64::NAN;
     assert!(launch(&i, 1).unwrap_err().to_string().contains("f_m"));
 }
+
+/// Issue 13 leftovers (fix, item 1): the take-off loop had its own cap,
+/// t_max_s / max(dt_window_s, min(dt_rail_s, 10 ms)) + 10 steps, which
+/// ended the climb-out early, without saying so, when dt_s is finer (2 ms
+/// at t_max_s 10 s: 1010 steps, ≈ 1.7 s of the 5 s climb followed). Now
+/// the climb is followed for climb_s; a take-off still going at t_max_s
+/// fails `time_limit`.
+#[test]
+fn the_climb_is_followed_for_climb_s_or_the_take_off_runs_out_of_time() {
+    let mut inp = LaunchInputs::default();
+    inp.coupling.dt_s = 2e-3;
+    inp.coupling.dt_window_s = 2e-3;
+    inp.coupling.t_max_s = 10.0;
+    let (rec, trace) = launch_with_trace(&inp, 1).unwrap();
+    let t_rel = rec.release_time_s.unwrap();
+    let t_end = trace.last().unwrap().t_s;
+    assert!(
+        t_end > t_rel + inp.climb_s,
+        "{t_end} vs {t_rel} + {}",
+        inp.climb_s
+    );
+    assert_ne!(rec.first_failed.as_deref(), Some("time_limit"));
+    // t_max_s within the climb: out of time, said so (limits raised so that
+    // the paper's 5.10 g take-off peak does not fail first)
+    inp.params.a_max_uav = 100.0;
+    inp.params.a_max_carriage = 200.0;
+    inp.coupling.t_max_s = t_rel + 1.0;
+    let rec = launch(&inp, 1).unwrap();
+    assert_eq!(rec.result, Outcome::Failed);
+    assert_eq!(rec.first_failed.as_deref(), Some("time_limit"));
+}

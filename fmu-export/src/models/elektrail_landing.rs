@@ -28,7 +28,7 @@ pub const MAX_STEPS: usize = 500_000;
 
 /// `landing.first_failed` codes: 0 none, else the index in this table + 1
 /// (the record's `first_failed` key in brackets).
-pub const FIRST_FAILED_CODES: [Criterion; 14] = [
+pub const FIRST_FAILED_CODES: [Criterion; 15] = [
     Criterion::Dx,                // 1 dx_m
     Criterion::Dy,                // 2 dy_m
     Criterion::Dvx,               // 3 dvx_m_s
@@ -43,6 +43,7 @@ pub const FIRST_FAILED_CODES: [Criterion; 14] = [
     Criterion::CordElongation,    // 12 cord_strain
     Criterion::NeverSynchronised, // 13 never_synchronised
     Criterion::StrokeUnreachable, // 14 stroke_unreachable
+    Criterion::TimeLimit,         // 15 time_limit
 ];
 
 /// `landing.margin.<key>` while the window has not opened (the record's −∞;
@@ -495,6 +496,7 @@ mod tests {
                 Criterion::CordElongation => 12,
                 Criterion::NeverSynchronised => 13,
                 Criterion::StrokeUnreachable => 14,
+                Criterion::TimeLimit => 15,
             }
         }
         let mut keys: Vec<&str> = FIRST_FAILED_CODES.iter().map(|c| c.key()).collect();
