@@ -95,14 +95,35 @@ impl AirFrame {
 
     /// [`Self::euler`] with (sin α, cos α) given (= `fmath::sin_cos(self.alpha)`).
     #[inline]
-    pub(crate) fn euler_sc(&self, (sa, ca): (f64, f64)) -> (f64, f64, f64) {
-        let x = self.e_x;
-        let z = self.e_l * ca - self.e_v * sa;
-        let y = z.cross(&x);
-        let pitch = fmath::asin(x.z);
-        let yaw = fmath::atan2(x.y, x.x);
+    pub(crate) fn euler_sc(&self, sc: (f64, f64)) -> (f64, f64, f64) {
+        let (x, y, z) = self.body_axes(sc);
+        let (ps, pc) = fmath::asin_atan2_args(x.z);
+        let (pitch, yaw) = fmath::atan2_2(ps, pc, x.y, x.x);
         let roll = fmath::atan2(y.z, z.z);
         (roll, pitch, yaw)
+    }
+
+    /// γ_a of the axes `a` (= `a.gamma_air()`) and [`Self::euler_sc`], the
+    /// four atan2 on two pairs of lanes (the same bits).
+    #[inline]
+    pub(crate) fn gamma_and_euler_sc(
+        &self,
+        a: &WindAxes,
+        sc: (f64, f64),
+    ) -> (f64, (f64, f64, f64)) {
+        let (x, y, z) = self.body_axes(sc);
+        let (ps, pc) = fmath::asin_atan2_args(x.z);
+        let (pitch, yaw) = fmath::atan2_2(ps, pc, x.y, x.x);
+        let (gamma, roll) = fmath::atan2_2(a.e_v.z, a.cos_gamma, y.z, z.z);
+        (gamma, (roll, pitch, yaw))
+    }
+
+    /// The body axes (x forward, y left, z up) with (sin α, cos α) given.
+    #[inline]
+    fn body_axes(&self, (sa, ca): (f64, f64)) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+        let x = self.e_x;
+        let z = self.e_l * ca - self.e_v * sa;
+        (x, z.cross(&x), z)
     }
 }
 

@@ -404,12 +404,20 @@ impl Aircraft {
         let s = &self.state;
         // as AeroForces::at, keeping the axes
         let axes = WindAxes::new(&(s.vel - wind));
-        let (a, sc) = match &axes {
+        let (a, sc, (roll, pitch, yaw)) = match &axes {
             Some(ax) => {
-                let (f, sc) = AirFrame::from_axes_sc(ax, ax.gamma_air(), s.alpha, s.bank);
-                (AeroForces::new(&self.params, f), sc)
+                // γ_a with the Euler angles (their atan2 pairwise); the
+                // directions and forces do not depend on it
+                let (mut f, sc) = AirFrame::from_axes_sc(ax, 0.0, s.alpha, s.bank);
+                let (gamma, euler) = f.gamma_and_euler_sc(ax, sc);
+                f.gamma_air = gamma;
+                (AeroForces::new(&self.params, f), sc, euler)
             }
-            None => (AeroForces::zero(s.alpha, s.bank), fmath::sin_cos(s.alpha)),
+            None => {
+                let a = AeroForces::zero(s.alpha, s.bank);
+                let sc = fmath::sin_cos(s.alpha);
+                (a, sc, a.frame.euler_sc(sc))
+            }
         };
         self.last_air = Some((*wind, axes, a, sc));
         let s = &mut self.state;
@@ -419,7 +427,6 @@ impl Aircraft {
         s.gamma_air = f.gamma_air;
         s.lift_n = a.lift_n;
         s.drag_n = a.drag_n;
-        let (roll, pitch, yaw) = f.euler_sc(sc);
         s.roll = roll;
         s.pitch = pitch;
         s.yaw = yaw;

@@ -162,7 +162,6 @@ pub const T_GO_FREEZE: f64 = 1.5;
 /// t_go s < h (then a unique τ > 0 exists: the left side grows from 0 to h/s).
 /// Newton from `tau0` (the previous plan), bisection-safe, ≤ 8 iterations.
 pub fn flare_tau(h: f64, s: f64, t_go: f64, tau0: f64) -> f64 {
-    let f = |tau: f64| tau * fmath::ln(1.0 + h / (s * tau)) - t_go;
     let (mut lo, mut hi) = (1e-3, 1e4);
     let mut tau = if tau0.is_finite() && tau0 > lo && tau0 < hi {
         tau0
@@ -170,7 +169,11 @@ pub fn flare_tau(h: f64, s: f64, t_go: f64, tau0: f64) -> f64 {
         t_go
     };
     for _ in 0..8 {
-        let v = f(tau);
+        // f(τ) = τ ln(1 + r) − t_go and f'(τ) = ln(1 + r) − r/(1 + r), r = h/(s τ):
+        // one logarithm for both
+        let r = h / (s * tau);
+        let ln_1r = fmath::ln(1.0 + r);
+        let v = tau * ln_1r - t_go;
         if v.abs() < 1e-9 * t_go.max(1.0) {
             break;
         }
@@ -179,8 +182,7 @@ pub fn flare_tau(h: f64, s: f64, t_go: f64, tau0: f64) -> f64 {
         } else {
             lo = tau;
         }
-        let r = h / (s * tau);
-        let d = fmath::ln(1.0 + r) - r / (1.0 + r);
+        let d = ln_1r - r / (1.0 + r);
         let next = tau - v / d;
         tau = if next > lo && next < hi {
             next
@@ -332,8 +334,7 @@ impl Guidance {
         // Lateral track by bank.
         let vy_c = (-cfg.k_y * (pos.y - cfg.track_y)).clamp(-cfg.vy_limit, cfg.vy_limit);
         let vx = vel.x.max(1.0);
-        let chi_c = fmath::atan2(vy_c, vx);
-        let chi = fmath::atan2(vel.y, vel.x);
+        let (chi_c, chi) = fmath::atan2_2(vy_c, vx, vel.y, vel.x);
         let mut dchi = chi_c - chi;
         if dchi > std::f64::consts::PI {
             dchi -= std::f64::consts::TAU;

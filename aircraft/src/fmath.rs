@@ -16,8 +16,8 @@
 #[cfg(target_arch = "x86_64")]
 mod lanes {
     use core::arch::x86_64::{
-        __m128d, _mm_add_pd, _mm_cvtsd_f64, _mm_mul_pd, _mm_set1_pd, _mm_set_pd, _mm_sub_pd,
-        _mm_unpackhi_pd,
+        __m128d, _mm_add_pd, _mm_cvtsd_f64, _mm_div_pd, _mm_mul_pd, _mm_set1_pd, _mm_set_pd,
+        _mm_sub_pd, _mm_unpackhi_pd,
     };
 
     #[derive(Clone, Copy)]
@@ -70,6 +70,14 @@ mod lanes {
             F2(unsafe { _mm_mul_pd(self.0, o.0) })
         }
     }
+    impl core::ops::Div for F2 {
+        type Output = F2;
+        #[inline(always)]
+        fn div(self, o: F2) -> F2 {
+            // SAFETY: as in `new`.
+            F2(unsafe { _mm_div_pd(self.0, o.0) })
+        }
+    }
 }
 
 #[cfg(not(target_arch = "x86_64"))]
@@ -111,6 +119,13 @@ mod lanes {
         #[inline(always)]
         fn mul(self, o: F2) -> F2 {
             F2(self.0 * o.0, self.1 * o.1)
+        }
+    }
+    impl core::ops::Div for F2 {
+        type Output = F2;
+        #[inline(always)]
+        fn div(self, o: F2) -> F2 {
+            F2(self.0 / o.0, self.1 / o.1)
         }
     }
 }
@@ -166,6 +181,29 @@ fn atan_small(t: f64) -> f64 {
     t * p
 }
 
+/// Whether [`atan2`] takes [`atan_small`] of y/x directly.
+#[inline(always)]
+fn atan2_is_small(y: f64, x: f64) -> bool {
+    x > 0.0 && x < f64::INFINITY && y.abs() <= 0.3 * x
+}
+
+/// (atan2(y0, x0), atan2(y1, x1)), bit for bit: when both are in
+/// [`atan_small`]'s range, its operations on two lanes (the same per lane);
+/// otherwise one by one.
+#[inline]
+pub fn atan2_2(y0: f64, x0: f64, y1: f64, x1: f64) -> (f64, f64) {
+    if atan2_is_small(y0, x0) && atan2_is_small(y1, x1) {
+        let t = F2::new(y0, y1) / F2::new(x0, x1);
+        let z = t * t;
+        let mut p = F2::splat(1.0 / 27.0);
+        for k in (0..13).rev() {
+            p = F2::splat(1.0 / (2 * k + 1) as f64) - z * p;
+        }
+        return (t * p).lanes();
+    }
+    (atan2(y0, x0), atan2(y1, x1))
+}
+
 /// atan t for any t: halve the angle, atan t = 2 atan(t/(1 + √(1 + t²))),
 /// until |t| ≤ 0.3 (at most 4 halvings for finite t).
 fn atan_any(t: f64) -> f64 {
@@ -187,7 +225,7 @@ fn atan_any(t: f64) -> f64 {
 #[inline]
 pub fn atan2(y: f64, x: f64) -> f64 {
     use std::f64::consts::{FRAC_PI_2, PI};
-    if x > 0.0 && x < f64::INFINITY && y.abs() <= 0.3 * x {
+    if atan2_is_small(y, x) {
         return atan_small(y / x);
     }
     if y.is_nan() || x.is_nan() {
@@ -229,11 +267,12 @@ pub fn atan(x: f64) -> f64 {
     atan2(x, 1.0)
 }
 
-/// asin s for |s| ≤ 1 (clamped).
+/// The arguments (y, x) with asin s = atan2(y, x) for |s| ≤ 1 (s clamped
+/// to [−1, 1]): asin is `atan2` (or a lane of [`atan2_2`]) of these.
 #[inline]
-pub fn asin(s: f64) -> f64 {
+pub fn asin_atan2_args(s: f64) -> (f64, f64) {
     let s = s.clamp(-1.0, 1.0);
-    atan2(s, (1.0 - s * s).sqrt())
+    (s, (1.0 - s * s).sqrt())
 }
 
 #[cfg(test)]
@@ -279,6 +318,50 @@ mod tests {
     }
 
     #[test]
+    fn atan2_on_lanes_is_atan2_bit_for_bit() {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut u = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+        let specials = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.3,
+            -0.3,
+            f64::INFINITY,
+            f64::NAN,
+            1e-300,
+        ];
+        let mut pts: Vec<(f64, f64)> = Vec::new();
+        for _ in 0..400_000 {
+            // mostly in the small range (|y| ≤ 0.3 x, x > 0), some outside
+            let x = (u() * 8.0 - 4.0).exp2();
+            let y = x * (0.7 * u() - 0.35);
+            pts.push((y, x));
+            pts.push((u() * 4.0 - 2.0, u() * 4.0 - 2.0));
+        }
+        for a in specials {
+            for b in specials {
+                pts.push((a, b));
+            }
+        }
+        for w in pts.windows(2) {
+            let ((y0, x0), (y1, x1)) = (w[0], w[1]);
+            let (a0, a1) = atan2_2(y0, x0, y1, x1);
+            assert!(
+                same(a0, atan2(y0, x0)) && same(a1, atan2(y1, x1)),
+                "({y0:e}, {x0:e}), ({y1:e}, {x1:e})"
+            );
+        }
+    }
+
+    #[test]
     fn lanes_give_the_scalar_series_bits() {
         let mut x = 0.0f64;
         let mut state = 0x9e37_79b9_7f4a_7c15u64;
@@ -319,6 +402,11 @@ mod tests {
         ] {
             check(x);
         }
+    }
+
+    fn asin(s: f64) -> f64 {
+        let (y, x) = asin_atan2_args(s);
+        atan2(y, x)
     }
 
     fn ulps(a: f64, b: f64) -> f64 {
