@@ -129,7 +129,7 @@ impl LaunchInputs {
             self.rail_length_m,
             self.x_br_i,
             &self.coupling,
-            &self.coupling.launch_steps(),
+            &self.coupling.launch_steps(self.climb_s),
             self.sea.as_ref(),
         )
     }

@@ -237,6 +237,17 @@ pub const PLANNED_SPAN_S: f64 = PLAN_LEAD_S + 2.0;
 /// for 0.25 s of dt_rail + t_sync at the defaults).
 pub const FINE_SPAN_MARGIN_S: f64 = 1.0;
 
+/// Longest span bounded for the rail steps `dt_rail_s` of a landing, from
+/// the synchronisation window's end to the carriage's stop (the cruise to
+/// the waiting trolley and the deceleration) [s]: assumed 20 s, about 15×
+/// what is measured (window end to the landing's end ≤ 1.30 s over 40 seeds
+/// each of calm, barge Hs 2 and 4 m, semisub Hs 2 m (also with 8 m/s
+/// headwind and Dryden, and a 1000 m approach; with 3 and 5 m/s tailwind),
+/// spar Hs 3 m; fix, session 6). A landing whose carriage
+/// takes longer (a far x_br_i, a slow v_sync) at a fine `dt_rail_s` may
+/// meet the run-time guard ([`MAX_COUPLING_STEPS`], a named error).
+pub const STOP_SPAN_S: f64 = 20.0;
+
 /// One kind of step in a schedule's bound: `steps` = ⌈`span_s` / `dt_s`⌉.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StepPart {
@@ -351,40 +362,57 @@ pub const MAX_DECK_COMPONENT_SAMPLES: f64 = 1e10;
 impl Coupling {
     /// Upper bound of a landing's coupling steps with a synchronisation
     /// window of `t_sync_s` [s], by what its schedule ([`Self::step_at`])
-    /// does: the approach (`dt_approach_s`, until the first plan) and the
-    /// rail after the window (`dt_rail_s`) are disjoint spans within
-    /// `t_max_s`, at the smaller of the two steps; the planned steps `dt_s`
-    /// over [`PLANNED_SPAN_S`]; the fine steps `dt_window_s` over
-    /// `dt_rail_s` + `t_sync_s` + [`FINE_SPAN_MARGIN_S`]; each span within
-    /// `t_max_s`; `t_max_s` over the smallest step + 2 if lower. (Was `t_max_s` over the smallest step alone, which refused
-    /// legitimate fine-window runs: 1e-4 s window steps at `t_max_s` 120 s;
-    /// kept as the cap, so nothing accepted before is refused now.)
+    /// does. The approach (`dt_approach_s`, until the first plan) and the
+    /// rail after the window (`dt_rail_s`, over at most [`STOP_SPAN_S`])
+    /// are disjoint spans within `t_max_s`: when `dt_rail_s` is the finer,
+    /// the rail takes its longest span and the approach the rest, else the
+    /// approach all of `t_max_s` (the most steps either way). The planned
+    /// steps `dt_s` over [`PLANNED_SPAN_S`]; the fine steps `dt_window_s`
+    /// over `dt_rail_s` + `t_sync_s` + [`FINE_SPAN_MARGIN_S`]; each span
+    /// within `t_max_s`; `t_max_s` over the smallest step + 2 if lower. (Was
+    /// `t_max_s` over the smallest step alone, which refused legitimate
+    /// fine-window runs, 1e-4 s window steps at `t_max_s` 120 s; then the
+    /// approach and the rail both at the finer of their steps over
+    /// `t_max_s`, which refused 1e-4 s rail steps at 120 s (review 6, F8).
+    /// The cap keeps the oldest bound, so nothing accepted before is
+    /// refused.)
     pub fn landing_steps(&self, t_sync_s: f64) -> StepBound {
         let (approach, rail) = (self.dt_approach_s, self.dt_rail_s);
-        let outer = if approach <= rail {
-            "dt_approach_s (≤ dt_rail_s)"
-        } else {
-            "dt_rail_s (< dt_approach_s)"
-        };
         let t = self.t_max_s;
+        let mut parts = Vec::with_capacity(4);
+        if rail < approach {
+            let rail_span = STOP_SPAN_S.min(t);
+            parts.push(StepPart {
+                step: "dt_rail_s (after the window)",
+                dt_s: rail,
+                span_s: rail_span,
+            });
+            if t > rail_span {
+                parts.push(StepPart {
+                    step: "dt_approach_s",
+                    dt_s: approach,
+                    span_s: t - rail_span,
+                });
+            }
+        } else {
+            parts.push(StepPart {
+                step: "dt_approach_s (≤ dt_rail_s)",
+                dt_s: approach,
+                span_s: t,
+            });
+        }
+        parts.push(StepPart {
+            step: "dt_s",
+            dt_s: self.dt_s,
+            span_s: PLANNED_SPAN_S.min(t),
+        });
+        parts.push(StepPart {
+            step: "dt_window_s",
+            dt_s: self.dt_window_s,
+            span_s: (rail + t_sync_s + FINE_SPAN_MARGIN_S).min(t),
+        });
         StepBound {
-            parts: vec![
-                StepPart {
-                    step: outer,
-                    dt_s: approach.min(rail),
-                    span_s: t,
-                },
-                StepPart {
-                    step: "dt_s",
-                    dt_s: self.dt_s,
-                    span_s: PLANNED_SPAN_S.min(t),
-                },
-                StepPart {
-                    step: "dt_window_s",
-                    dt_s: self.dt_window_s,
-                    span_s: (rail + t_sync_s + FINE_SPAN_MARGIN_S).min(t),
-                },
-            ],
+            parts,
             cap: self.smallest_step_bound(),
         }
     }
@@ -411,18 +439,43 @@ impl Coupling {
         self.dt_window_s.max(self.dt_rail_s.min(0.01))
     }
 
-    /// Upper bound of a take-off's coupling steps: its loop's own count,
-    /// `t_max_s` over [`Self::launch_rail_step`] + 10 (`dt_s`, while the
-    /// aircraft flies, counts against the same loop), or `t_max_s` over the
-    /// smallest step + 2 if lower.
-    pub fn launch_steps(&self) -> StepBound {
-        let h = self.launch_rail_step();
+    /// Upper bound of a take-off's coupling steps, its loop followed for
+    /// `climb_s` [s] after the lift-off: the roll at
+    /// [`Self::launch_rail_step`] until the lift-off and `dt_s` from the
+    /// lift-off on, until the climb has been followed for `climb_s` and the
+    /// empty carriage has stopped (at most the longer of `climb_s` and
+    /// [`STOP_SPAN_S`]); disjoint spans within `t_max_s`, the finer step
+    /// taking its longest span (as [`Self::landing_steps`]); `t_max_s` over
+    /// the smallest step + 2 if lower. (Was the loop's own cap, `t_max_s`
+    /// over the rail step + 10, which cut the climb short, uncounted, when
+    /// `dt_s` was the finer.)
+    pub fn launch_steps(&self, climb_s: f64) -> StepBound {
+        let (roll, flight) = (self.launch_rail_step(), self.dt_s);
+        let t = self.t_max_s;
+        let mut parts = Vec::with_capacity(2);
+        if flight < roll {
+            let flight_span = climb_s.max(STOP_SPAN_S).min(t);
+            parts.push(StepPart {
+                step: "dt_s (from the lift-off)",
+                dt_s: flight,
+                span_s: flight_span,
+            });
+            if t > flight_span {
+                parts.push(StepPart {
+                    step: "max(dt_window_s, min(dt_rail_s, 0.01 s)) (the roll)",
+                    dt_s: roll,
+                    span_s: t - flight_span,
+                });
+            }
+        } else {
+            parts.push(StepPart {
+                step: "max(dt_window_s, min(dt_rail_s, 0.01 s)) (≤ dt_s)",
+                dt_s: roll,
+                span_s: t,
+            });
+        }
         StepBound {
-            parts: vec![StepPart {
-                step: "max(dt_window_s, min(dt_rail_s, 0.01 s)), the loop's count + 10",
-                dt_s: h,
-                span_s: self.t_max_s + 10.0 * h,
-            }],
+            parts,
             cap: self.smallest_step_bound(),
         }
     }
@@ -1020,7 +1073,7 @@ mod tests {
         }
         .validate()
         .unwrap();
-        assert_eq!(c.launch_steps().total(), 12_010.0);
+        assert_eq!(c.launch_steps(5.0).total(), 12_000.0);
         // every step 1e-4 s: the approach alone is 1.2e6 steps, refused and said
         let all = Coupling {
             dt_approach_s: 1e-4,
@@ -1068,5 +1121,98 @@ mod tests {
                 assert!(n <= part.steps(), "{}: {n} > {}", part.step, part.steps());
             }
         }
+    }
+
+    /// Review 6, F8: the bound counted the approach and the rail after the
+    /// window both at the finer of their steps over t_max_s, so 1e-4 s rail
+    /// steps at t_max_s 120 s were refused (1.2e6 steps) though the carriage
+    /// stops within seconds of the window. Now the rail counts over
+    /// STOP_SPAN_S (20 s: 200 000 steps) and the approach the rest of
+    /// t_max_s at its own step; such landings run, within each part of the
+    /// bound. Still refused: 1e-5 s rail steps (2e6), every step 1e-4 s.
+    /// The take-off likewise: dt_s 1e-4 s (its climb) over max(climb_s,
+    /// STOP_SPAN_S), the roll the rest.
+    #[test]
+    fn fine_rail_steps_count_over_the_stop_span() {
+        let c = Coupling {
+            dt_rail_s: 1e-4,
+            ..Coupling::default()
+        };
+        let b = c.landing_steps(0.2);
+        let rail = (STOP_SPAN_S / 1e-4).ceil();
+        let approach = ((120.0 - STOP_SPAN_S) / 0.04).ceil();
+        let window = ((1e-4 + 0.2 + FINE_SPAN_MARGIN_S) / 0.005).ceil();
+        assert_eq!(
+            b.total(),
+            rail + approach + 200.0 + window,
+            "{}",
+            b.describe()
+        );
+        assert!(b.total() < MAX_COUPLING_STEPS, "{}", b.describe());
+        assert!(
+            b.describe()
+                .contains("steps of dt_rail_s (after the window) = 0.0001 s over 20 s"),
+            "{}",
+            b.describe()
+        );
+        // never above the former bound (the cap)
+        let old_outer = (120.0f64 / 1e-4).ceil();
+        assert!(b.total() < old_outer, "{}", b.describe());
+        for sea in [None, Some(barge_parametric())] {
+            let i = LandingInputs {
+                sea,
+                coupling: c,
+                ..LandingInputs::default()
+            };
+            i.validate().unwrap();
+            let (rec, trace) = crate::land_with_trace(&i, 3).unwrap();
+            assert_ne!(rec.first_failed.as_deref(), Some("time_limit"));
+            assert!((trace.len() as f64) < b.total());
+            for part in &b.parts {
+                let n = trace
+                    .windows(2)
+                    .filter(|w| ((w[1].t_s - w[0].t_s) - part.dt_s).abs() < 1e-9)
+                    .count() as f64;
+                assert!(n <= part.steps(), "{}: {n} > {}", part.step, part.steps());
+            }
+        }
+        // the other side: still refused, named
+        for (dt_rail, dt_approach) in [(1e-5, 0.04), (1e-4, 1e-4)] {
+            let c = Coupling {
+                dt_rail_s: dt_rail,
+                dt_approach_s: dt_approach,
+                ..Coupling::default()
+            };
+            let e = LandingInputs {
+                coupling: c,
+                ..LandingInputs::default()
+            }
+            .validate()
+            .unwrap_err();
+            assert_eq!(field_of(e.clone()), "coupling.t_max_s", "{e}");
+            assert!(e.to_string().contains("<= 1e6 steps"), "{e}");
+        }
+        // the take-off: fine climb steps
+        let c = Coupling {
+            dt_s: 1e-4,
+            dt_window_s: 1e-4,
+            ..Coupling::default()
+        };
+        let b = c.launch_steps(5.0);
+        assert_eq!(
+            b.total(),
+            (STOP_SPAN_S / 1e-4).ceil() + ((120.0 - STOP_SPAN_S) / 0.01).ceil(),
+            "{}",
+            b.describe()
+        );
+        let l = crate::LaunchInputs {
+            coupling: c,
+            ..crate::LaunchInputs::default()
+        };
+        l.validate().unwrap();
+        let (rec, trace) = crate::launch_with_trace(&l, 1).unwrap();
+        assert!((trace.len() as f64) < b.total());
+        let t_end = trace.last().unwrap().t_s;
+        assert!(t_end > rec.release_time_s.unwrap() + l.climb_s, "{t_end}");
     }
 }
