@@ -694,6 +694,7 @@ impl LandingInputs {
             .autopilot
             .validate(&self.approach.aircraft)
             .map_err(|e| OffshoreError::Aircraft(e.to_string()))?;
+        self.check_t_max_covers_the_approach()?;
         check_rail_and_coupling(
             &self.params,
             self.rail_length_m,
@@ -702,6 +703,59 @@ impl LandingInputs {
             &self.coupling.landing_steps(self.params.t_sync),
             self.sea.as_ref(),
         )
+    }
+}
+
+/// Largest mean ground speed of an approach (its distance over its
+/// duration), as a multiple of the airspeed reference plus the mean
+/// tailwind at the approach's start height [-]: assumed 1.25, for the
+/// initial airspeed dispersion, turbulence, gusts and the autopilot's
+/// airspeed excursions: measured ≤ 1.056 (40 seeds each of the cases of
+/// [`STOP_SPAN_S`], the 3 and 5 m/s tailwinds included: the time to the
+/// capture point was ≥ 1.31 × [`LandingInputs::shortest_approach_s`]).
+/// Only for the check that
+/// `coupling.t_max_s` can cover the approach
+/// ([`LandingInputs::shortest_approach_s`]).
+pub const APPROACH_GROUND_SPEED_FACTOR: f64 = 1.25;
+
+impl LandingInputs {
+    /// A lower bound of the time the approach takes to reach the capture
+    /// point [s]: the distance less the 4σ along-track dispersion (the draw
+    /// is truncated there) over [`APPROACH_GROUND_SPEED_FACTOR`] × (airspeed
+    /// reference + the mean tailwind at the start's height, 4σ above the
+    /// glide path: the highest, so the strongest wind of a sheared
+    /// profile). Review 6, F6.
+    pub fn shortest_approach_s(&self) -> f64 {
+        let a = &self.approach;
+        let ap = &a.autopilot;
+        let wind =
+            crate::landing::wind_config(&self.wind, self.sea.as_ref(), self.interface.height_m);
+        let z_start =
+            ap.capture_height + a.distance_m * ap.glide_slope.tan() + 4.0 * a.dispersion.z_m;
+        let tailwind = wind.flow_direction().x.max(0.0) * wind.mean_speed(z_start);
+        let v_max = APPROACH_GROUND_SPEED_FACTOR * (ap.airspeed_ref + tailwind);
+        (a.distance_m - 4.0 * a.dispersion.x_m).max(0.0) / v_max
+    }
+
+    /// Review 6, F6: `coupling.t_max_s` must leave the approach time to
+    /// reach the capture point ([`Self::shortest_approach_s`]); a landing
+    /// that cannot would only end `time_limit`.
+    fn check_t_max_covers_the_approach(&self) -> Result<(), OffshoreError> {
+        let need = self.shortest_approach_s();
+        if self.coupling.t_max_s < need {
+            return Err(OffshoreError::input(
+                "coupling.t_max_s",
+                Shown(self.coupling.t_max_s).to_string(),
+                &format!(
+                    ">= {} s, the shortest time the approach of approach.distance_m = {} m can take \
+                     (the distance less its 4σ dispersion over {APPROACH_GROUND_SPEED_FACTOR} × \
+                     (airspeed_ref + mean tailwind)): raise coupling.t_max_s or shorten the approach",
+                    Shown((need * 1e3).ceil() / 1e3),
+                    Shown(self.approach.distance_m)
+                ),
+            ));
+        }
+        Ok(())
     }
 }
 
@@ -1214,5 +1268,48 @@ mod tests {
         assert!((trace.len() as f64) < b.total());
         let t_end = trace.last().unwrap().t_s;
         assert!(t_end > rec.release_time_s.unwrap() + l.climb_s, "{t_end}");
+    }
+
+    /// Review 6, F6: approach.distance_m was not checked against
+    /// coupling.t_max_s: a 5000 m approach at 120 s ran and failed (first
+    /// `never_synchronised`, then `time_limit`). Now refused by name when
+    /// the approach cannot reach the capture point within t_max_s even at
+    /// APPROACH_GROUND_SPEED_FACTOR × (airspeed + tailwind); a tailwind
+    /// shortens the time the check allows for; a t_max_s that covers it passes.
+    #[test]
+    fn t_max_must_cover_the_approach() {
+        let mut i = LandingInputs::default();
+        i.approach.distance_m = 5000.0;
+        let need = i.shortest_approach_s();
+        // (5000 m − 4 × 5 m) / (1.25 × 25 m/s)
+        assert!((need - 4980.0 / 31.25).abs() < 1e-9, "{need}");
+        let e = i.validate().unwrap_err();
+        assert_eq!(field_of(e.clone()), "coupling.t_max_s");
+        let text = e.to_string();
+        assert!(
+            text.contains(">= 159.36 s") && text.contains("approach.distance_m = 5000 m"),
+            "{text}"
+        );
+        i.coupling.t_max_s = 160.0;
+        i.validate().unwrap();
+        // a tailwind: the aircraft may arrive sooner, so less time is required
+        i.coupling.t_max_s = 120.0;
+        i.wind = elektrail_aircraft::WindConfig::steady(10.0, std::f64::consts::PI);
+        assert!(
+            i.shortest_approach_s() < 120.0,
+            "{}",
+            i.shortest_approach_s()
+        );
+        i.validate().unwrap();
+        // a headwind does not lengthen what is required (only a tailwind counts)
+        i.wind = elektrail_aircraft::WindConfig::steady(10.0, 0.0);
+        assert_eq!(i.shortest_approach_s(), need);
+        // the default approach: (200 m − 20 m) / 31.25 m/s = 5.76 s
+        let mut d = LandingInputs::default();
+        assert!((d.shortest_approach_s() - 5.76).abs() < 1e-9);
+        d.coupling.t_max_s = 6.0;
+        d.validate().unwrap();
+        d.coupling.t_max_s = 5.5;
+        assert_eq!(field_of(d.validate().unwrap_err()), "coupling.t_max_s");
     }
 }
