@@ -72,7 +72,20 @@ impl AirFrame {
         alpha: f64,
         bank: f64,
     ) -> (Self, (f64, f64)) {
-        let (e_l, e_x, sc) = a.banked_sc(alpha, bank);
+        Self::from_axes_bank_sc(a, gamma_air, alpha, bank, fmath::sin_cos(bank))
+    }
+
+    /// [`Self::from_axes_sc`] with (sin φ, cos φ) of `bank` given
+    /// (= `fmath::sin_cos(bank)`).
+    #[inline]
+    pub(crate) fn from_axes_bank_sc(
+        a: &WindAxes,
+        gamma_air: f64,
+        alpha: f64,
+        bank: f64,
+        bank_sc: (f64, f64),
+    ) -> (Self, (f64, f64)) {
+        let (e_l, e_x, sc) = a.banked_with(alpha, bank_sc);
         let f = Self {
             airspeed: a.airspeed,
             gamma_air,
@@ -179,7 +192,16 @@ impl WindAxes {
     /// [`Self::banked`] and (sin α, cos α).
     #[inline]
     pub fn banked_sc(&self, alpha: f64, bank: f64) -> (Vector3<f64>, Vector3<f64>, (f64, f64)) {
-        let (sp, cp) = fmath::sin_cos(bank);
+        self.banked_with(alpha, fmath::sin_cos(bank))
+    }
+
+    /// [`Self::banked_sc`] with (sin φ, cos φ) given.
+    #[inline]
+    pub fn banked_with(
+        &self,
+        alpha: f64,
+        (sp, cp): (f64, f64),
+    ) -> (Vector3<f64>, Vector3<f64>, (f64, f64)) {
         let e_l = self.e_l0 * cp - self.e_y * sp;
         let (sa, ca) = fmath::sin_cos(alpha);
         (e_l, self.e_v * ca + e_l * sa, (sa, ca))

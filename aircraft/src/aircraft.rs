@@ -30,8 +30,15 @@ pub const F_EXT_MAX: f64 = 1e6;
 
 type Y = SVector<f64, 13>;
 
-/// The air velocity, wind axes, forces and (sin α, cos α) of a refresh.
-type LastAir = (Vector3<f64>, Option<WindAxes>, AeroForces, (f64, f64));
+/// The air velocity, wind axes, forces, (sin α, cos α) and (sin φ, cos φ)
+/// of a refresh.
+type LastAir = (
+    Vector3<f64>,
+    Option<WindAxes>,
+    AeroForces,
+    (f64, f64),
+    (f64, f64),
+);
 
 /// An AP3-like aircraft under its autopilot.
 #[derive(Clone, Debug)]
@@ -44,10 +51,12 @@ pub struct Aircraft {
     theta: f64,
     /// Mechanical energy ½ m v² + m g z at construction [J].
     energy0: f64,
-    /// The air velocity, wind axes, forces and (sin α, cos α) of the last
-    /// [`Self::refresh_derived`] (a speed cache: the next step in the same air
-    /// reuses them bit for bit).
+    /// The air velocity, wind axes, forces, (sin α, cos α) and (sin φ, cos φ)
+    /// of the last [`Self::refresh_derived`] (a speed cache: the next step in
+    /// the same air reuses them bit for bit, in other air the bank's).
     last_air: Option<LastAir>,
+    /// Constants of the right-hand side (from `params`, which never change).
+    rates: Rates,
 }
 
 impl Aircraft {
@@ -190,6 +199,7 @@ impl Aircraft {
                 accel: Vector3::zeros(),
                 ..init
             },
+            rates: Rates::new(&params),
             params,
             autopilot,
             last_air: None,
@@ -244,7 +254,9 @@ impl Aircraft {
     /// forces too when α = ϑ − γ_a rounds back to the same α: the same numbers
     /// as computing them anew.
     fn aero_axes(&self, wind: &Vector3<f64>) -> (AeroForces, Option<WindAxes>, (f64, f64)) {
-        if let Some((w, axes, a, sc)) = &self.last_air {
+        let bank = self.state.bank;
+        let mut bank_sc = None;
+        if let Some((w, axes, a, sc, bsc)) = &self.last_air {
             if w.iter()
                 .zip(wind.iter())
                 .all(|(a, b)| a.to_bits() == b.to_bits())
@@ -256,18 +268,21 @@ impl Aircraft {
                         if alpha == a.frame.alpha {
                             (*a, Some(*ax), *sc)
                         } else {
-                            let (f, sc) = AirFrame::from_axes_sc(ax, g, alpha, self.state.bank);
+                            let (f, sc) = AirFrame::from_axes_bank_sc(ax, g, alpha, bank, *bsc);
                             (AeroForces::new(&self.params, f), Some(*ax), sc)
                         }
                     }
                     None => self.aero_zero(),
                 };
             }
+            // the bank is the refresh's (a step changes it only there)
+            bank_sc = Some(*bsc);
         }
         match WindAxes::new(&(self.state.vel - wind)) {
             Some(ax) => {
                 let g = ax.gamma_air();
-                let (f, sc) = AirFrame::from_axes_sc(&ax, g, self.theta - g, self.state.bank);
+                let bsc = bank_sc.unwrap_or_else(|| fmath::sin_cos(bank));
+                let (f, sc) = AirFrame::from_axes_bank_sc(&ax, g, self.theta - g, bank, bsc);
                 (AeroForces::new(&self.params, f), Some(ax), sc)
             }
             None => self.aero_zero(),
@@ -327,23 +342,28 @@ impl Aircraft {
         // The air's velocity may have changed since the last step: α jumps with the
         // relative wind's direction (ϑ is continuous), then the RK4 carries α.
         let y0 = self.pack(aero.frame.alpha);
-        let r = Rates::new(p);
+        let r = &self.rates;
         // the first stage at the step's start: the axes and banked directions of
         // `aero` (the same inputs: velocity, air, α, bank)
         let f0 = &aero.frame;
         let k1 = deriv_at(
             p,
-            &r,
+            r,
             &y0,
             &cmd,
             f_ext,
             axes.as_ref().map(|ax| (ax, (f0.e_l, f0.e_x))),
         );
-        let k2 = deriv(p, &r, &(y0 + k1 * (0.5 * dt)), &cmd, wind, f_ext);
-        let k3 = deriv(p, &r, &(y0 + k2 * (0.5 * dt)), &cmd, wind, f_ext);
-        let k4 = deriv(p, &r, &(y0 + k3 * dt), &cmd, wind, f_ext);
+        let k2 = deriv(p, r, &(y0 + k1 * (0.5 * dt)), &cmd, wind, f_ext);
+        let k3 = deriv(p, r, &(y0 + k2 * (0.5 * dt)), &cmd, wind, f_ext);
+        let k4 = deriv(p, r, &(y0 + k3 * dt), &cmd, wind, f_ext);
         let y1 = y0 + (k1 + (k2 + k3) * 2.0 + k4) * (dt / 6.0);
-        if let Some(i) = y1.iter().position(|v| !v.is_finite()) {
+        // every component finite iff Σ y·0 = 0 (±∞ · 0 and NaN give NaN)
+        let finite = (y1 * 0.0).sum() == 0.0;
+        if let Some(i) = (!finite)
+            .then(|| y1.iter().position(|v| !v.is_finite()))
+            .flatten()
+        {
             self.guidance = guidance0;
             let field = [
                 "state.pos",
@@ -404,11 +424,12 @@ impl Aircraft {
         let s = &self.state;
         // as AeroForces::at, keeping the axes
         let axes = WindAxes::new(&(s.vel - wind));
+        let bank_sc = fmath::sin_cos(s.bank);
         let (a, sc, (roll, pitch, yaw)) = match &axes {
             Some(ax) => {
                 // γ_a with the Euler angles (their atan2 pairwise); the
                 // directions and forces do not depend on it
-                let (mut f, sc) = AirFrame::from_axes_sc(ax, 0.0, s.alpha, s.bank);
+                let (mut f, sc) = AirFrame::from_axes_bank_sc(ax, 0.0, s.alpha, s.bank, bank_sc);
                 let (gamma, euler) = f.gamma_and_euler_sc(ax, sc);
                 f.gamma_air = gamma;
                 (AeroForces::new(&self.params, f), sc, euler)
@@ -419,7 +440,7 @@ impl Aircraft {
                 (a, sc, a.frame.euler_sc(sc))
             }
         };
-        self.last_air = Some((*wind, axes, a, sc));
+        self.last_air = Some((*wind, axes, a, sc, bank_sc));
         let s = &mut self.state;
         let f = a.frame;
         self.theta = f.alpha + f.gamma_air;
@@ -503,8 +524,9 @@ fn deriv_at(
     ])
 }
 
-/// Constants of the right-hand side, computed once per step (no divisions in
-/// the stages).
+/// Constants of the right-hand side, computed once (no divisions in the
+/// stages).
+#[derive(Clone, Debug)]
 struct Rates {
     inv_m: f64,
     weight: f64,
