@@ -152,3 +152,43 @@ fn bad_input_is_named() {
         assert!(err.contains(needle), "{args:?}: {err}");
     }
 }
+
+/// Issue 13 leftovers (fix, item 4): the CLI's own range messages show a
+/// number by `elektrail_model::number::Shown` — ±1e-300 in exponent form,
+/// not as a 302-character decimal.
+#[test]
+fn cli_range_errors_show_tiny_values_in_exponent_form() {
+    for (args, needle) in [
+        (vec!["land", "--tol-scale=-1e-300"], "--tol-scale -1e-300: "),
+        (vec!["run", "--dt", "1e-300"], "--dt 1e-300: "),
+        (vec!["run", "--t-max=-1e-300"], "--t-max -1e-300: "),
+        (vec!["run", "--t-release=-1e-300"], "--t-release -1e-300: "),
+        (
+            vec![
+                "simulate",
+                "--phase",
+                "landing-acceleration",
+                "--max-step=-1e-300",
+            ],
+            "--max-step -1e-300: ",
+        ),
+        (
+            vec![
+                "land",
+                "--hs",
+                "2",
+                "--tp",
+                "8",
+                "--viscous-damping",
+                "0,0,-1e-300,0,0,0",
+            ],
+            "heave = -1e-300: ",
+        ),
+    ] {
+        let out = bin().args(&args).output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+        assert!(!err.contains("00000000"), "{args:?}: {err}");
+    }
+}

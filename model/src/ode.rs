@@ -249,19 +249,21 @@ pub enum Stop {
 /// Integration failure.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum OdeError {
-    #[error("step size underflow at t = {t} s (h = {} s): the right-hand side is not smooth enough or not finite", crate::number::Shown(*.h))]
+    #[error("step size underflow at t = {} s (h = {} s): the right-hand side is not smooth enough or not finite", crate::number::Shown(*.t), crate::number::Shown(*.h))]
     StepUnderflow { t: f64, h: f64 },
-    #[error("non-finite state at t = {t} s")]
+    #[error("non-finite state at t = {} s", crate::number::Shown(*.t))]
     NonFinite { t: f64 },
-    #[error("step at t = {t} s of h = {} s does not advance time (t + h == t in floating point)", crate::number::Shown(*.h))]
+    #[error("step at t = {} s of h = {} s does not advance time (t + h == t in floating point)", crate::number::Shown(*.t), crate::number::Shown(*.h))]
     NoProgress { t: f64, h: f64 },
-    #[error("step budget of {steps} RK steps exhausted at t = {t} s before t_end = {t_end} s: the mean step fell below h_max/64, the run cannot progress")]
+    #[error("step budget of {steps} RK steps exhausted at t = {} s before t_end = {} s: the mean step fell below h_max/64, the run cannot progress", crate::number::Shown(*.t), crate::number::Shown(*.t_end))]
     StepBudget { t: f64, t_end: f64, steps: u64 },
     #[error(
-        "stored-sample budget of {samples} samples exhausted at t = {t} s before t_end = {t_end} s"
+        "stored-sample budget of {samples} samples exhausted at t = {} s before t_end = {} s",
+        crate::number::Shown(*.t),
+        crate::number::Shown(*.t_end)
     )]
     SampleBudget { t: f64, t_end: f64, samples: usize },
-    #[error("non-finite integration input at the start: t = {t} s, t_end = {t_end} s, or a state component")]
+    #[error("non-finite integration input at the start: t = {} s, t_end = {} s, or a state component", crate::number::Shown(*.t), crate::number::Shown(*.t_end))]
     NonFiniteInput { t: f64, t_end: f64 },
     #[error("tolerance `{field}` = {} is invalid: allowed {allowed}", crate::number::Shown(*.value))]
     InvalidTolerance {
@@ -502,6 +504,35 @@ impl<const N: usize> Integrator<N> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Issue 13 leftovers (fix, item 4): every time in an integration error
+    /// is shown by [`crate::number::Shown`] (1e-300 was a 302-character
+    /// decimal).
+    #[test]
+    fn ode_errors_show_tiny_times_in_exponent_form() {
+        let (t, h) = (1e-300, -1e-300);
+        for e in [
+            OdeError::StepUnderflow { t, h },
+            OdeError::NonFinite { t },
+            OdeError::NoProgress { t, h },
+            OdeError::StepBudget {
+                t,
+                t_end: h,
+                steps: 7,
+            },
+            OdeError::SampleBudget {
+                t,
+                t_end: h,
+                samples: 7,
+            },
+            OdeError::NonFiniteInput { t, t_end: h },
+        ] {
+            let s = e.to_string();
+            assert!(s.contains("t = 1e-300 s"), "{s}");
+            assert!(!s.contains("00000000"), "{s}");
+            assert!(s.len() < 200, "{s}");
+        }
+    }
 
     #[test]
     fn exponential_decay_matches_analytic() {

@@ -61,7 +61,8 @@ impl WindArgs {
             Some(d) if d.is_finite() => d.to_radians() + from,
             Some(d) => {
                 return Err(CliError::usage(format!(
-                    "--wind-from {d}: a finite angle in deg"
+                    "--wind-from {}: a finite angle in deg",
+                    elektrail_model::number::Shown(d)
                 )))
             }
             None => from,
@@ -282,7 +283,8 @@ pub fn summary(
 pub(crate) fn positive(name: &str, v: Option<f64>) -> Result<Option<f64>, CliError> {
     match v {
         Some(x) if !(x.is_finite() && x > 0.0) => Err(CliError::usage(format!(
-            "{name} {x}: must be finite and > 0"
+            "{name} {}: must be finite and > 0",
+            elektrail_model::number::Shown(x)
         ))),
         v => Ok(v),
     }

@@ -6,6 +6,7 @@
 use std::io::Write as _;
 use std::path::PathBuf;
 
+use elektrail_model::number::Shown;
 use elektrail_model::run::{default_x_br_i, Operation, Run, RunConfig, RunPhase};
 use elektrail_model::{Parameters, Tolerances};
 use serde_json::json;
@@ -221,25 +222,25 @@ pub fn run(a: &RunArgs) -> Result<Verdict, CliError> {
     if !(1e-4..=0.1).contains(&a.dt) {
         return Err(CliError::usage(format!(
             "--dt {}: allowed range [1e-4, 0.1] s",
-            a.dt
+            Shown(a.dt)
         )));
     }
     if !(a.t_max > 0.0 && a.t_max <= T_MAX_LIMIT) {
         return Err(CliError::usage(format!(
             "--t-max {}: allowed range (0, {T_MAX_LIMIT}] s",
-            a.t_max
+            Shown(a.t_max)
         )));
     }
     if !a.headwind.is_finite() || a.headwind.abs() > 50.0 {
         return Err(CliError::usage(format!(
             "--headwind {}: allowed range [-50, 50] m/s (negative = tailwind)",
-            a.headwind
+            Shown(a.headwind)
         )));
     }
     if !(a.t_release.is_finite() && a.t_release >= 0.0) {
         return Err(CliError::usage(format!(
             "--t-release {}: allowed >= 0 s",
-            a.t_release
+            Shown(a.t_release)
         )));
     }
     let sea = a.sea.build()?;
@@ -258,7 +259,8 @@ pub fn run(a: &RunArgs) -> Result<Verdict, CliError> {
         x_br_i,
         tol: Tolerances::default(),
     };
-    let r = Run::new(cfg).map_err(|e| CliError::usage(format!("--x-br-i {x_br_i}: {e}")))?;
+    let r =
+        Run::new(cfg).map_err(|e| CliError::usage(format!("--x-br-i {}: {e}", Shown(x_br_i))))?;
     let mut csv = match &out {
         Some(o) => {
             let mut w = o.streaming()?;

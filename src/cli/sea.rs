@@ -152,7 +152,8 @@ fn finite(name: &str, v: f64) -> Result<f64, CliError> {
         Ok(v)
     } else {
         Err(CliError::usage(format!(
-            "--{name} {v}: must be a finite number"
+            "--{name} {}: must be a finite number",
+            elektrail_model::number::Shown(v)
         )))
     }
 }
@@ -318,7 +319,8 @@ impl SeaArgs {
         {
             if !(x.is_finite() && x >= 0.0) {
                 return Err(CliError::usage(format!(
-                    "--viscous-damping {name} = {x}: allowed finite >= 0"
+                    "--viscous-damping {name} = {}: allowed finite >= 0",
+                    elektrail_model::number::Shown(x)
                 )));
             }
         }

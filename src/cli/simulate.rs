@@ -72,7 +72,7 @@ pub fn run(args: &SimulateArgs) -> Result<Verdict, CliError> {
     if !(args.max_step > 0.0 && args.max_step <= 0.1) {
         return Err(CliError::usage(format!(
             "--max-step {}: allowed range (0, 0.1] s",
-            args.max_step
+            elektrail_model::number::Shown(args.max_step)
         )));
     }
     let p = super::load_params(args.params.as_deref())?;
