@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ElektRail"
-  guid="{aa75d621-4cb3-b9ea-aaa3-a52440decdd5}"
+  guid="{097e1234-a823-532c-81d7-99f5aeec1b59}"
   description="ElektRail carriage with bungee launch-and-landing boosters (Mueller et al., Energies 2022, 15, 2502): one landing or take-off on the rail, phases switched at events located inside each step"
   version="0.1.0"
   generationTool="elektrail-fmu 0.1.0"
@@ -73,16 +73,16 @@
   <DefaultExperiment startTime="0" stopTime="2.5" tolerance="1e-10" stepSize="0.01"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="m_uav" valueReference="1" description="UAV mass (Table 5), &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="2.2250738585072014e-308" start="317"/>
+    <ScalarVariable name="m_uav" valueReference="1" description="UAV mass (Table 5), 1 ... 1e4 (range assumed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1" max="10000" start="317"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="m_c" valueReference="2" description="Carriage mass (Table 5), &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="2.2250738585072014e-308" start="550"/>
+    <ScalarVariable name="m_c" valueReference="2" description="Carriage mass (Table 5), 1 ... 1e4 (range assumed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1" max="10000" start="550"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="m_bt" valueReference="3" description="Bungee trolley mass (Table 5), &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="2.2250738585072014e-308" start="40"/>
+    <ScalarVariable name="m_bt" valueReference="3" description="Bungee trolley mass (Table 5), 1 ... 1e4 (range assumed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1" max="10000" start="40"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="A_c" valueReference="4" description="Cross-sectional area of the carriage (Table 5), &gt;= 0" causality="parameter" variability="fixed" initial="exact">
@@ -117,16 +117,16 @@
       <Real unit="kg/m3" min="2.2250738585072014e-308" max="2" start="1.225"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="F_m" valueReference="12" description="Electric motor forwards force (Table 4), &gt;= 0. With rail.x_br_i = 0 the automatic rail sizing runs both acceleration phases: F_m + T too weak to reach v_sync fails at exitInitializationMode" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0" start="4000"/>
+    <ScalarVariable name="F_m" valueReference="12" description="Electric motor forwards force (Table 4), 0 ... 1e5 (upper bound assumed). With rail.x_br_i = 0 the automatic rail sizing runs both acceleration phases: F_m + T too weak to reach v_sync fails at exitInitializationMode" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" max="100000" start="4000"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="T" valueReference="13" description="UAV thrust force during take-off (Table 4), &gt;= 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0" start="750"/>
+    <ScalarVariable name="T" valueReference="13" description="UAV thrust force during take-off (Table 4), 0 ... 1e5 (upper bound assumed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" max="100000" start="750"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="F_br" valueReference="14" description="Motor braking force (Table 4), &gt;= 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0" start="4000"/>
+    <ScalarVariable name="F_br" valueReference="14" description="Motor braking force (Table 4), 0 ... 1e5 (upper bound assumed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" max="100000" start="4000"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="g" valueReference="15" description="Gravitational acceleration (assumed 9.81: the paper&apos;s 5 g = 49.05 m/s2), &gt; 0, &lt;= 30" causality="parameter" variability="fixed" initial="exact">

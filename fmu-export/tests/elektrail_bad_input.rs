@@ -169,9 +169,6 @@ fn invalid_parameters_fail_exit_initialization_naming_the_variable() {
         // bounds are declared as min = MIN_POSITIVE, so 0 is rejected by
         // fmi2SetReal already (naming the range) ...
         for (r, name) in [
-            (vr::M_C, "m_c"),
-            (vr::M_UAV, "m_uav"),
-            (vr::M_BT, "m_bt"),
             (vr::D, "'d'"),
             (vr::RHO_AIR, "rho_air"),
             (vr::G, "'g'"),
@@ -190,6 +187,26 @@ fn invalid_parameters_fail_exit_initialization_naming_the_variable() {
             // ... and the smallest declared value is accepted.
             let s = slave(api);
             assert_eq!(set_real(api, &s, r, f64::MIN_POSITIVE), OK, "{name}");
+        }
+        // Issue 13 leftovers (fix, item 5): the masses in [1, 1e4] kg and the
+        // forces in [0, 1e5] N (assumed), declared as min/max
+        for (r, name, lo, hi) in [
+            (vr::M_C, "m_c", 1.0, 1e4),
+            (vr::M_UAV, "m_uav", 1.0, 1e4),
+            (vr::M_BT, "m_bt", 1.0, 1e4),
+            (vr::F_M, "F_m", 0.0, 1e5),
+            (vr::THRUST, "'T'", 0.0, 1e5),
+            (vr::F_BR, "F_br", 0.0, 1e5),
+        ] {
+            let range = format!("outside [{}, {}]", lo, hi);
+            for bad in [lo - 1e-3, hi * (1.0 + 1e-9)] {
+                let s = slave(api);
+                expect_err(&s, set_real(api, &s, r, bad), &[name, range.as_str()]);
+            }
+            for ok in [lo, hi] {
+                let s = slave(api);
+                assert_eq!(set_real(api, &s, r, ok), OK, "{name} = {ok}");
+            }
         }
         // b0 has a physical floor of 0.1 m (assumed), declared as min.
         for r in [vr::ACC_B0, vr::DEC_B0] {

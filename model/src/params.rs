@@ -193,6 +193,21 @@ impl Default for Parameters {
 /// Shortest relaxed cord length b0 accepted [m] (assumed; see `validate`).
 pub const B0_MIN: f64 = 0.1;
 
+/// Smallest mass accepted for m_uav, m_c and m_bt [kg]. Assumed: a tenth of
+/// a hobby UAV's, 1/40 of the paper's lightest body (the 40 kg trolley,
+/// Table 5); every phase of the paper's system still runs with any one mass
+/// at this bound (tests/invariants.rs). m_c = 1e-300 kg ended in "step size
+/// underflow" of the integrator instead of a named error.
+pub const MASS_MIN_KG: f64 = 1.0;
+/// Largest mass accepted for m_uav, m_c and m_bt [kg]. Assumed: ten tonnes,
+/// about 30× the AP3's 317 kg and 18× the 550 kg carriage (Table 5), above
+/// the largest airborne-wind-energy aircraft built (Makani M600, ≈ 1 t).
+pub const MASS_MAX_KG: f64 = 1e4;
+/// Largest force accepted for F_m, T and F_br [N]. Assumed: 25× the paper's
+/// 4 kN motor (Table 4); at [`MASS_MIN_KG`] it is 10⁴ g, where the run still
+/// ends by its events (tests/invariants.rs).
+pub const FORCE_MAX_N: f64 = 1e5;
+
 /// A parameter outside its allowed range.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error("parameter `{field}` = {value} is invalid: allowed {allowed}")]
@@ -245,9 +260,11 @@ impl Parameters {
     /// Reject any value outside its physical or model-validity range.
     pub fn validate(&self) -> Result<(), ParamError> {
         let inf = f64::INFINITY;
-        check("m_uav", self.m_uav, 0.0, inf, true, "> 0 kg, finite")?;
-        check("m_c", self.m_c, 0.0, inf, true, "> 0 kg, finite")?;
-        check("m_bt", self.m_bt, 0.0, inf, true, "> 0 kg, finite")?;
+        // masses and forces: ranges assumed ([`MASS_MIN_KG`] etc.)
+        let masses = "in [1, 1e4] kg (assumed)";
+        check("m_uav", self.m_uav, MASS_MIN_KG, MASS_MAX_KG, false, masses)?;
+        check("m_c", self.m_c, MASS_MIN_KG, MASS_MAX_KG, false, masses)?;
+        check("m_bt", self.m_bt, MASS_MIN_KG, MASS_MAX_KG, false, masses)?;
         check("a_c", self.a_c, 0.0, inf, false, ">= 0 m², finite")?;
         check("a_uav", self.a_uav, 0.0, inf, false, ">= 0 m², finite")?;
         check("c_d_c", self.c_d_c, 0.0, 10.0, false, "in [0, 10]")?;
@@ -256,9 +273,10 @@ impl Parameters {
         check("d", self.d, 0.0, 10.0, true, "in (0, 10] m")?;
         check("mu", self.mu, 0.0, 1.0, false, "in [0, 1]")?;
         check("rho_air", self.rho_air, 0.0, 2.0, true, "in (0, 2] kg/m³")?;
-        check("f_m", self.f_m, 0.0, inf, false, ">= 0 N, finite")?;
-        check("thrust", self.thrust, 0.0, inf, false, ">= 0 N, finite")?;
-        check("f_br", self.f_br, 0.0, inf, false, ">= 0 N, finite")?;
+        let forces = "in [0, 1e5] N (assumed)";
+        check("f_m", self.f_m, 0.0, FORCE_MAX_N, false, forces)?;
+        check("thrust", self.thrust, 0.0, FORCE_MAX_N, false, forces)?;
+        check("f_br", self.f_br, 0.0, FORCE_MAX_N, false, forces)?;
         check("g", self.g, 0.0, 30.0, true, "in (0, 30] m/s²")?;
         // The built-in polynomials (Tables 2-3) are trusted up to e = 1; a
         // larger bound needs user coefficients on both BLLSs.

@@ -4,7 +4,7 @@
 use elektrail_model::cord::Branch;
 use elektrail_model::forces::{Environment, Group};
 use elektrail_model::segment::{self, Drive, Event, SegmentSpec};
-use elektrail_model::{simulate_phase, EomForm, PaperPhase, Parameters, Tolerances};
+use elektrail_model::{simulate_phase, EomForm, ModelError, PaperPhase, Parameters, Tolerances};
 
 /// The carriage alone under 4 kN of motor force until 25 m/s.
 fn motor_only_to_25() -> SegmentSpec {
@@ -387,4 +387,79 @@ fn too_weak_drive_is_an_error_not_a_hang() {
     let mut r = Run::new(cfg).unwrap();
     r.advance(60.0, &Inputs::default()).unwrap();
     assert_eq!(r.phase, RunPhase::Failed);
+}
+
+/// Issue 13 leftovers (fix, item 5): the masses and forces have assumed
+/// ranges (m_c = 1e-300 kg ended in the integrator's "step size
+/// underflow"; no upper bound at all). Outside: a named error. At each
+/// bound, one value at a time (and the largest forces on the smallest
+/// masses), every paper phase ends by its own events or a named model
+/// outcome, never an integrator failure.
+#[test]
+fn masses_and_forces_have_ranges_and_their_bounds_run() {
+    use elektrail_model::params::{FORCE_MAX_N, MASS_MAX_KG, MASS_MIN_KG};
+    type Set = fn(&mut Parameters, f64);
+    let masses: [(&str, Set); 3] = [
+        ("m_uav", |p, v| p.m_uav = v),
+        ("m_c", |p, v| p.m_c = v),
+        ("m_bt", |p, v| p.m_bt = v),
+    ];
+    let forces: [(&str, Set); 3] = [
+        ("f_m", |p, v| p.f_m = v),
+        ("thrust", |p, v| p.thrust = v),
+        ("f_br", |p, v| p.f_br = v),
+    ];
+    for (name, set) in masses {
+        for v in [1e-300, 0.999, 1.0001e4, 1e300, f64::NAN] {
+            let mut p = Parameters::default();
+            set(&mut p, v);
+            let e = p.validate().unwrap_err();
+            assert_eq!(e.field, name);
+            assert!(e.to_string().contains("[1, 1e4] kg (assumed)"), "{e}");
+        }
+    }
+    for (name, set) in forces {
+        for v in [-1e-300, 1.0001e5, 1e300] {
+            let mut p = Parameters::default();
+            set(&mut p, v);
+            let e = p.validate().unwrap_err();
+            assert_eq!(e.field, name);
+            assert!(e.to_string().contains("[0, 1e5] N (assumed)"), "{e}");
+        }
+    }
+    let phases = [
+        PaperPhase::LandingAcceleration,
+        PaperPhase::LandingDeceleration,
+        PaperPhase::TakeoffAcceleration,
+        PaperPhase::TakeoffDeceleration,
+    ];
+    let mut cases: Vec<(String, Parameters)> = Vec::new();
+    for (name, set) in masses {
+        for v in [MASS_MIN_KG, MASS_MAX_KG] {
+            let mut p = Parameters::default();
+            set(&mut p, v);
+            cases.push((format!("{name} = {v}"), p));
+        }
+    }
+    for (name, set) in forces {
+        let mut p = Parameters::default();
+        set(&mut p, FORCE_MAX_N);
+        cases.push((format!("{name} = {FORCE_MAX_N}"), p.clone()));
+        for (m, setm) in masses {
+            let mut q = p.clone();
+            setm(&mut q, MASS_MIN_KG);
+            cases.push((format!("{name} = {FORCE_MAX_N}, {m} = {MASS_MIN_KG}"), q));
+        }
+    }
+    for (what, p) in &cases {
+        p.validate().unwrap();
+        for ph in phases {
+            match simulate_phase(p, ph, Tolerances::default()) {
+                Ok(_)
+                | Err(ModelError::TargetUnreachable { .. })
+                | Err(ModelError::CordLimit { .. }) => {}
+                Err(e) => panic!("{what}, {ph:?}: {e}"),
+            }
+        }
+    }
 }

@@ -770,7 +770,7 @@ fn degree_hint(headings: &[f64]) -> String {
 pub struct ParametricMode {
     /// Undamped natural period Tn [s] (> 0).
     pub natural_period_s: f64,
-    /// Damping ratio ζ [-] (0 < ζ < 2).
+    /// Damping ratio ζ [-] (0.01 ≤ ζ < 2, [`DAMPING_RATIO_MIN`]).
     pub damping_ratio: f64,
     /// Static gain G [-]: 1 = follows the wave (heave) or its slope (roll/pitch) at ω → 0.
     /// In [0, 10] ([`STATIC_GAIN_MAX`]).
@@ -811,6 +811,13 @@ pub fn box_slope_factor(u: f64) -> f64 {
     }
 }
 
+/// Smallest [`ParametricMode::damping_ratio`] accepted [-]. Assumed: the
+/// response at resonance is G/(2ζ), unbounded as ζ → 0 (ζ = 1e-300 was
+/// accepted: 5·10²⁹⁹ G for a wave at the natural period); at 0.01 it is 50 G,
+/// five times the lightest preset's (spar, ζ = 0.05) — room for studies of
+/// lightly damped modes, none for a deck that leaves the sea by kilometres.
+pub const DAMPING_RATIO_MIN: f64 = 0.01;
+
 /// Largest [`ParametricMode::static_gain`] accepted [-]. Assumed: a floating
 /// body follows the wave (heave) and its slope (roll, pitch) at long waves,
 /// G = 1 (every preset); 10× leaves room for sensitivity studies, while
@@ -829,11 +836,13 @@ impl ParametricMode {
             "0 < natural_period_s <= 1e4 s",
             self.natural_period_s > 0.0 && self.natural_period_s <= 1e4,
         )?;
+        // lower bound assumed (DAMPING_RATIO_MIN): as ζ → 0 the resonant
+        // response 1/(2ζ) is unbounded
         check(
             "damping_ratio",
             self.damping_ratio,
-            "0 < damping_ratio < 2",
-            self.damping_ratio > 0.0 && self.damping_ratio < 2.0,
+            "0.01 <= damping_ratio < 2",
+            self.damping_ratio >= DAMPING_RATIO_MIN && self.damping_ratio < 2.0,
         )?;
         check(
             "static_gain",

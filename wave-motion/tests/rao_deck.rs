@@ -307,6 +307,28 @@ fn parametric_mode_limits_and_signs() {
         WaveError::InvalidParameter { field, .. } => assert_eq!(field, "damping_ratio"),
         e => panic!("{e:?}"),
     }
+    // Issue 13 leftovers (fix, item 5): ζ → 0 made the resonant response
+    // unbounded (1/(2ζ)); below DAMPING_RATIO_MIN it is refused, at it the
+    // response at resonance is G/(2ζ) = 50 G
+    let z_min = wave_motion::rao::DAMPING_RATIO_MIN;
+    for z in [1e-300, 0.5 * z_min, z_min * (1.0 - 1e-12)] {
+        let m = ParametricMode {
+            damping_ratio: z,
+            ..bad
+        };
+        match m.validate().unwrap_err() {
+            WaveError::InvalidParameter { field, .. } => assert_eq!(field, "damping_ratio"),
+            e => panic!("{e:?}"),
+        }
+    }
+    let light = ParametricMode {
+        damping_ratio: z_min,
+        rolloff_depth_m: 0.0,
+        ..bad
+    };
+    light.validate().unwrap();
+    let peak = light.eval(Dof::Heave, 2.0 * PI / 10.0, 0.0).abs();
+    assert!((peak - 1.0 / (2.0 * z_min)).abs() < 1e-9, "{peak}");
     assert_eq!(
         "semisub".parse::<PlatformPreset>().unwrap(),
         PlatformPreset::SemiSub
@@ -323,10 +345,11 @@ fn long_wave_deck_point_follows_surface() {
     // at x moves like η(x) ≈ η(0) + x ∂η/∂x.
     let w: f64 = 0.05;
     let k = w * w / G;
-    // lightly damped, stiff platform (no phase lag at ω ≪ ωn)
+    // lightly damped, stiff platform (no phase lag at ω ≪ ωn; the lightest
+    // damping accepted, so a 1 s natural period keeps the lag 2ζω/ωn small)
     let mode = ParametricMode {
-        natural_period_s: 5.0,
-        damping_ratio: 0.001,
+        natural_period_s: 1.0,
+        damping_ratio: wave_motion::rao::DAMPING_RATIO_MIN,
         static_gain: 1.0,
         rolloff_depth_m: 0.0,
         length_m: 0.0,

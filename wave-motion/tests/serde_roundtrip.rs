@@ -106,7 +106,7 @@ fn what_the_constructors_refuse_is_refused_by_name() {
     let e = refused(&c, |v| {
         v["response"]["Parametric"]["heave"]["damping_ratio"] = 3.0.into()
     });
-    assert!(e.contains("0 < damping_ratio < 2"), "{e}");
+    assert!(e.contains("0.01 <= damping_ratio < 2"), "{e}");
     let e = refused(&c, |v| v["synthesis"]["jitter"] = 0.0.into());
     assert!(e.contains("0 < jitter <= 1"), "{e}");
     let e = refused(&c, |v| {
