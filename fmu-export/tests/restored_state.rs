@@ -240,3 +240,30 @@ fn platform_motion_time_is_the_clock() {
         );
     });
 }
+
+/// Issue 13 leftovers (fix, item 8): ElektRail's operations 1 (landing) and
+/// 2 (take-off) — a state whose run is at another time than the restored
+/// clock is refused (was accepted: only the landing mode checked its log
+/// against the clock); the run's time changed from 0.1234567 s to 0.2 s.
+#[test]
+fn elektrail_run_time_is_the_clock() {
+    for operation in [1, 2] {
+        with_both::<ElektRail>(&format!("restored-op{operation}"), |api| {
+            let fresh = || {
+                let s = common::slave::<ElektRail>(api);
+                s.set("operation", &Value::Integer(operation)).unwrap();
+                init(&s);
+                s
+            };
+            let s = fresh();
+            s.do_step(0.0, 0.123_456_7).unwrap();
+            let bytes = s.serialize_state().unwrap();
+            let needle = format!("operation {operation}: the run is at t = 0.2 s");
+            expect_refused(
+                &fresh,
+                &bytes,
+                &[("the run's time", 0.123_456_7, 0.2, needle.as_str())],
+            );
+        });
+    }
+}

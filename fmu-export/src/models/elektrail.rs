@@ -983,9 +983,30 @@ impl CoSimModel for ElektRail {
         Ok(m)
     }
 
-    /// Landing mode: the step log against the restored clock (and startTime).
+    /// Operations 1 and 2: the run's time is the restored clock (`do_step`
+    /// advances it to exactly the layer's new clock t + h) and its startTime
+    /// the layer's. Landing mode: the step log against the restored clock
+    /// (and startTime).
     fn check_restored_time(&self, time: f64, start_time: f64) -> Result<(), String> {
-        if self.operation != LANDING_MODE || !self.landing.started {
+        if self.operation != LANDING_MODE {
+            return match &self.run {
+                Some(r)
+                    if r.t.to_bits() != time.to_bits()
+                        || self.start_time.to_bits() != start_time.to_bits() =>
+                {
+                    Err(format!(
+                        "operation {}: the run is at t = {} s from startTime {} s, the state's clock at {} s from {} s",
+                        self.operation,
+                        elektrail_model::number::Shown(r.t),
+                        elektrail_model::number::Shown(self.start_time),
+                        elektrail_model::number::Shown(time),
+                        elektrail_model::number::Shown(start_time)
+                    ))
+                }
+                _ => Ok(()),
+            };
+        }
+        if !self.landing.started {
             return Ok(());
         }
         if self.start_time.to_bits() != start_time.to_bits() {
