@@ -135,8 +135,7 @@ use lanes::F2;
 /// The nested Taylor factors of sin (lane 0) and cos (lane 1), innermost
 /// first: level k maps t to 1 − z c_k t (z = x²). sin is to x¹⁵, cos to
 /// x¹⁶: sin has one level fewer, so its innermost c is 0 (1 − z·0·1 = 1
-/// exactly) and its next level computes 1 − z/210 exactly as the innermost
-/// factor of the scalar series would.
+/// exactly).
 const SIN_COS_LEVELS: [(f64, f64); 8] = [
     (0.0, 1.0 / 240.0),
     (1.0 / 210.0, 1.0 / 182.0),
@@ -148,37 +147,104 @@ const SIN_COS_LEVELS: [(f64, f64); 8] = [
     (1.0 / 6.0, 0.5),
 ];
 
+/// [`SIN_COS_LEVELS`] to x¹¹ / x¹⁰, for |x| ≤ [`SIN_COS_X5`].
+const SIN_COS_LEVELS_5: [(f64, f64); 5] = [
+    (1.0 / 110.0, 1.0 / 90.0),
+    (1.0 / 72.0, 1.0 / 56.0),
+    (1.0 / 42.0, 1.0 / 30.0),
+    (1.0 / 20.0, 1.0 / 12.0),
+    (1.0 / 6.0, 0.5),
+];
+
+/// [`SIN_COS_LEVELS`] to x⁹ / x⁸, for |x| ≤ [`SIN_COS_X4`].
+const SIN_COS_LEVELS_4: [(f64, f64); 4] = [
+    (1.0 / 72.0, 1.0 / 56.0),
+    (1.0 / 42.0, 1.0 / 30.0),
+    (1.0 / 20.0, 1.0 / 12.0),
+    (1.0 / 6.0, 0.5),
+];
+
+/// Largest |x| of the 4-level series: the first omitted terms, relative,
+/// x¹⁰/11! (sin) and x¹⁰/10! (cos), are < 3e-20 here (a 4000th of an ulp).
+const SIN_COS_X4: f64 = 0.05;
+/// Largest |x| of the 5-level series: x¹²/13! and x¹²/12! < 3e-19.
+const SIN_COS_X5: f64 = 0.15;
+
+/// The nesting of `levels` on the lanes (sin, cos), z = x² in both.
+#[inline(always)]
+fn sin_cos_nest<const N: usize>(z: F2, levels: &[(f64, f64); N]) -> F2 {
+    let one = F2::splat(1.0);
+    let mut t = one;
+    for &(cs, cc) in levels {
+        t = one - z * F2::new(cs, cc) * t;
+    }
+    t
+}
+
 /// (sin x, cos x).
 ///
-/// |x| ≤ 0.8: the Taylor series to x¹⁵ / x¹⁶ (remainder < 1e-16 at |x| =
-/// 0.8), nested, sin and cos evaluated side by side on two lanes (the same
-/// operations, hence the same bits, as the scalar nesting
-/// x (1 − z/6 (1 − z/20 (… (1 − z/210)))) and 1 − z/2 (1 − z/12 (… (1 − z/240)))).
+/// |x| ≤ 0.8: the Taylor series, nested, sin and cos evaluated side by side
+/// on two lanes: to x¹⁵ / x¹⁶ (remainder < 1e-16 at |x| = 0.8), shorter
+/// where fewer terms reach the same accuracy (to x⁹ / x⁸ for |x| ≤ 0.05, to
+/// x¹¹ / x¹⁰ for |x| ≤ 0.15: the omitted terms < 3e-19 relative; the usual
+/// α and bank are below 0.05 rad).
 #[inline]
 #[allow(clippy::neg_cmp_op_on_partial_ord)] // one comparison for "larger, or NaN"
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    if !(x.abs() <= 0.8) {
+    let a = x.abs();
+    if !(a <= 0.8) {
         return wave_motion::fmath::sin_cos(x);
     }
     let z = F2::splat(x * x);
-    let one = F2::splat(1.0);
-    let mut t = one;
-    for (cs, cc) in SIN_COS_LEVELS {
-        t = one - z * F2::new(cs, cc) * t;
-    }
+    let t = if a <= SIN_COS_X4 {
+        sin_cos_nest(z, &SIN_COS_LEVELS_4)
+    } else if a <= SIN_COS_X5 {
+        sin_cos_nest(z, &SIN_COS_LEVELS_5)
+    } else {
+        sin_cos_nest(z, &SIN_COS_LEVELS)
+    };
     (t * F2::new(x, 1.0)).lanes()
 }
 
-/// atan t for |t| ≤ 0.3 (series to t²⁷, remainder < 3e-16).
+/// Largest |t| of the series to t¹³ in [`atan_small`]: the first omitted
+/// term, relative, t¹⁴/15 < 5e-20 here.
+const ATAN_T7: f64 = 0.05;
+/// Largest |t| of the series to t¹⁷: t¹⁸/19 < 2e-18.
+const ATAN_T9: f64 = 0.12;
+
+/// The odd series of atan to t^(2N−1) as p(z) with atan t ≈ t p(t²), nested
+/// on two lanes.
+#[inline(always)]
+fn atan_nest<const N: usize>(z: F2) -> F2 {
+    let mut p = F2::splat(1.0 / (2 * N - 1) as f64);
+    for k in (0..N - 1).rev() {
+        p = F2::splat(1.0 / (2 * k + 1) as f64) - z * p;
+    }
+    p
+}
+
+/// atan t for |t| ≤ 0.3 on the lanes of `t` (series to t²⁷, remainder <
+/// 3e-16; to t¹³ for |t| ≤ 0.05 and t¹⁷ for |t| ≤ 0.12 in both lanes, the
+/// omitted terms < 2e-18 relative there).
+#[inline(always)]
+fn atan_small2(t: F2) -> F2 {
+    let (t0, t1) = t.lanes();
+    let a = t0.abs().max(t1.abs());
+    let z = t * t;
+    let p = if a <= ATAN_T7 {
+        atan_nest::<7>(z)
+    } else if a <= ATAN_T9 {
+        atan_nest::<9>(z)
+    } else {
+        atan_nest::<14>(z)
+    };
+    t * p
+}
+
+/// atan t for |t| ≤ 0.3 ([`atan_small2`] on one lane).
 #[inline]
 fn atan_small(t: f64) -> f64 {
-    let z = t * t;
-    let mut p = 1.0 / 27.0;
-    for k in (0..13).rev() {
-        let c = 1.0 / (2 * k + 1) as f64;
-        p = c - z * p;
-    }
-    t * p
+    atan_small2(F2::new(t, 0.0)).lanes().0
 }
 
 /// Whether [`atan2`] takes [`atan_small`] of y/x directly.
@@ -187,19 +253,14 @@ fn atan2_is_small(y: f64, x: f64) -> bool {
     x > 0.0 && x < f64::INFINITY && y.abs() <= 0.3 * x
 }
 
-/// (atan2(y0, x0), atan2(y1, x1)), bit for bit: when both are in
-/// [`atan_small`]'s range, its operations on two lanes (the same per lane);
-/// otherwise one by one.
+/// (atan2(y0, x0), atan2(y1, x1)): when both are in [`atan_small`]'s
+/// range, its series on two lanes (as many terms as the larger |y/x| needs,
+/// so a lane may carry more terms than [`atan2`] alone: the same value
+/// within its accuracy, not always the same bits); otherwise one by one.
 #[inline]
 pub fn atan2_2(y0: f64, x0: f64, y1: f64, x1: f64) -> (f64, f64) {
     if atan2_is_small(y0, x0) && atan2_is_small(y1, x1) {
-        let t = F2::new(y0, y1) / F2::new(x0, x1);
-        let z = t * t;
-        let mut p = F2::splat(1.0 / 27.0);
-        for k in (0..13).rev() {
-            p = F2::splat(1.0 / (2 * k + 1) as f64) - z * p;
-        }
-        return (t * p).lanes();
+        return atan_small2(F2::new(y0, y1) / F2::new(x0, x1)).lanes();
     }
     (atan2(y0, x0), atan2(y1, x1))
 }
@@ -279,7 +340,8 @@ pub fn asin_atan2_args(s: f64) -> (f64, f64) {
 mod tests {
     use super::*;
 
-    /// The scalar nesting [`sin_cos`] replaced (its reference, bit for bit).
+    /// The scalar nesting to x¹⁵ / x¹⁶ (the reference of the lanes and of
+    /// the shorter series).
     fn sin_cos_scalar(x: f64) -> (f64, f64) {
         if x.is_nan() || x.abs() > 0.8 {
             return wave_motion::fmath::sin_cos(x);
@@ -317,8 +379,30 @@ mod tests {
         (s, c)
     }
 
+    /// Distance in ulps (adjacent doubles of one sign: 1).
+    fn ulp_dist(a: f64, b: f64) -> u64 {
+        if a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()) {
+            return 0;
+        }
+        if a.is_sign_negative() != b.is_sign_negative() {
+            return if a == b { 0 } else { u64::MAX };
+        }
+        a.to_bits().abs_diff(b.to_bits())
+    }
+
+    /// The long series of atan (to t²⁷, the nesting before the shorter
+    /// ones), the reference of the shorter ones.
+    fn atan_small_long(t: f64) -> f64 {
+        let z = t * t;
+        let mut p = 1.0 / 27.0;
+        for k in (0..13).rev() {
+            p = 1.0 / (2 * k + 1) as f64 - z * p;
+        }
+        t * p
+    }
+
     #[test]
-    fn atan2_on_lanes_is_atan2_bit_for_bit() {
+    fn atan_tiers_and_pairs_agree_with_the_long_series() {
         let mut state = 0x2545_f491_4f6c_dd1du64;
         let mut u = || {
             state ^= state << 13;
@@ -326,7 +410,23 @@ mod tests {
             state ^= state << 17;
             (state >> 11) as f64 / (1u64 << 53) as f64
         };
-        let same = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+        // the shorter series within 1 ulp of the long one, the same bits
+        // where the long one is used (|t| > 0.12)
+        let (mut n, mut equal) = (0u32, 0u32);
+        let mut t = -0.3;
+        while t <= 0.3 {
+            let (a, b) = (atan_small(t), atan_small_long(t));
+            assert!(ulp_dist(a, b) <= 1, "atan_small({t:e}) {a:e} vs {b:e}");
+            if t.abs() > ATAN_T9 {
+                assert_eq!(a.to_bits(), b.to_bits(), "atan_small({t:e})");
+            }
+            n += 1;
+            equal += (a.to_bits() == b.to_bits()) as u32;
+            t += 1e-6;
+        }
+        println!("atan tiers: {equal} of {n} bit-equal to the long series");
+        // pairs against atan2 one by one: within 1 ulp (a lane may carry
+        // the other's longer series), the same bits on the general path
         let specials = [
             0.0,
             -0.0,
@@ -340,7 +440,6 @@ mod tests {
         ];
         let mut pts: Vec<(f64, f64)> = Vec::new();
         for _ in 0..400_000 {
-            // mostly in the small range (|y| ≤ 0.3 x, x > 0), some outside
             let x = (u() * 8.0 - 4.0).exp2();
             let y = x * (0.7 * u() - 0.35);
             pts.push((y, x));
@@ -355,23 +454,33 @@ mod tests {
             let ((y0, x0), (y1, x1)) = (w[0], w[1]);
             let (a0, a1) = atan2_2(y0, x0, y1, x1);
             assert!(
-                same(a0, atan2(y0, x0)) && same(a1, atan2(y1, x1)),
+                ulp_dist(a0, atan2(y0, x0)) <= 1 && ulp_dist(a1, atan2(y1, x1)) <= 1,
                 "({y0:e}, {x0:e}), ({y1:e}, {x1:e})"
             );
+            if !(atan2_is_small(y0, x0) && atan2_is_small(y1, x1)) {
+                assert!(ulp_dist(a0, atan2(y0, x0)) == 0 && ulp_dist(a1, atan2(y1, x1)) == 0);
+            }
         }
     }
 
     #[test]
-    fn lanes_give_the_scalar_series_bits() {
+    fn sin_cos_tiers_agree_with_the_long_scalar_series() {
         let mut x = 0.0f64;
         let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        // within 1 ulp everywhere; the same bits where the long series is
+        // used (the lanes do the scalar nesting's operations)
         let check = |x: f64| {
             let (a, b) = (sin_cos(x), sin_cos_scalar(x));
             assert!(
-                a.0.to_bits() == b.0.to_bits() && a.1.to_bits() == b.1.to_bits()
-                    || (a.0.is_nan() && b.0.is_nan()),
+                ulp_dist(a.0, b.0) <= 1 && ulp_dist(a.1, b.1) <= 1,
                 "sin_cos({x:e}): {a:?} vs {b:?}"
             );
+            if x.is_nan() || x.abs() > SIN_COS_X5 {
+                assert!(
+                    ulp_dist(a.0, b.0) == 0 && ulp_dist(a.1, b.1) == 0,
+                    "sin_cos({x:e}): {a:?} vs {b:?}"
+                );
+            }
         };
         // a fine sweep, random arguments, the edges and special values
         while x <= 1.0 {
