@@ -104,28 +104,88 @@ pub(crate) struct DrydenFilters {
     gauss: Gauss,
 }
 
-/// One exact step of the first-order filter with τ = dt/T; `a` = e^{−τ}.
-#[inline]
-fn step1(eta: &mut f64, a: f64, n: f64) {
-    *eta = a * *eta + (1.0 - a * a).max(0.0).sqrt() * n;
+/// The exact one-step matrices of the second-order filter for τ = Δt/T [-]:
+/// Φ = e^{AΔt} and the Cholesky factor of Q = (I − Φ Φᵀ)/4.
+#[derive(Clone, Copy, Debug)]
+struct Step2 {
+    p11: f64,
+    p12: f64,
+    p21: f64,
+    p22: f64,
+    l11: f64,
+    l21: f64,
+    l22: f64,
 }
 
-/// One exact step of the second-order filter with τ = dt/T; `e` = e^{−τ}.
-#[inline]
-fn step2(eta: &mut [f64; 2], tau: f64, e: f64, n1: f64, n2: f64) {
-    let (p11, p12, p21, p22) = (e * (1.0 + tau), e * tau, -e * tau, e * (1.0 - tau));
-    let e2 = e * e;
-    // Q = (I − Φ Φᵀ)/4 with Φ Φᵀ = e^{−2τ} [[1+2τ+2τ², −2τ²], [−2τ², 1−2τ+2τ²]].
-    let t2 = tau * tau;
-    let q11 = 0.25 * (1.0 - e2 * (1.0 + 2.0 * tau + 2.0 * t2));
-    let q12 = 0.25 * (e2 * 2.0 * t2);
-    let q22 = 0.25 * (1.0 - e2 * (1.0 - 2.0 * tau + 2.0 * t2));
-    let l11 = q11.max(0.0).sqrt();
-    let l21 = if l11 > 0.0 { q12 / l11 } else { 0.0 };
-    let l22 = (q22 - l21 * l21).max(0.0).sqrt();
-    let (a, b) = (eta[0], eta[1]);
-    eta[0] = p11 * a + p12 * b + l11 * n1;
-    eta[1] = p21 * a + p22 * b + l21 * n1 + l22 * n2;
+impl Step2 {
+    /// For τ = Δt/T and `e` = e^{−τ}.
+    #[inline]
+    fn new(tau: f64, e: f64) -> Self {
+        let (p11, p12, p21, p22) = (e * (1.0 + tau), e * tau, -e * tau, e * (1.0 - tau));
+        let e2 = e * e;
+        // Q = (I − Φ Φᵀ)/4 with Φ Φᵀ = e^{−2τ} [[1+2τ+2τ², −2τ²], [−2τ², 1−2τ+2τ²]].
+        let t2 = tau * tau;
+        let q11 = 0.25 * (1.0 - e2 * (1.0 + 2.0 * tau + 2.0 * t2));
+        let q12 = 0.25 * (e2 * 2.0 * t2);
+        let q22 = 0.25 * (1.0 - e2 * (1.0 - 2.0 * tau + 2.0 * t2));
+        let l11 = q11.max(0.0).sqrt();
+        let l21 = if l11 > 0.0 { q12 / l11 } else { 0.0 };
+        let l22 = (q22 - l21 * l21).max(0.0).sqrt();
+        Self {
+            p11,
+            p12,
+            p21,
+            p22,
+            l11,
+            l21,
+            l22,
+        }
+    }
+
+    /// η ← Φ η + L (n₁, n₂).
+    #[inline]
+    fn apply(&self, eta: &mut [f64; 2], n1: f64, n2: f64) {
+        let (a, b) = (eta[0], eta[1]);
+        eta[0] = self.p11 * a + self.p12 * b + self.l11 * n1;
+        eta[1] = self.p21 * a + self.p22 * b + self.l21 * n1 + self.l22 * n2;
+    }
+}
+
+/// The exact one-step update of the three filters for one step Δt [s] at one
+/// airspeed and one set of scales: computed once and applied to every grid
+/// step drawn with those inputs (its exponentials and square roots are most
+/// of a step's cost).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct DrydenStep {
+    /// u: e^{−τ_u} and √(1 − e^{−2τ_u}).
+    a_u: f64,
+    s_u: f64,
+    v: Step2,
+    w: Step2,
+}
+
+impl DrydenStep {
+    /// The update over `dt` [s] at airspeed `v` [m/s] (floored at 1 m/s) with
+    /// `scales` (τ = dt V/L per component).
+    pub fn new(dt: f64, v: f64, scales: &DrydenScales) -> Self {
+        let v = v.max(1.0);
+        let tau_u = dt * v / scales.l_u_m;
+        let tau_v = dt * v / scales.l_v_m;
+        let tau_w = dt * v / scales.l_w_m;
+        let e_u = fmath::exp(-tau_u);
+        // L_u = L_v in the low-altitude model: one exponential for both
+        let e_v = if tau_v == tau_u {
+            e_u
+        } else {
+            fmath::exp(-tau_v)
+        };
+        Self {
+            a_u: e_u,
+            s_u: (1.0 - e_u * e_u).max(0.0).sqrt(),
+            v: Step2::new(tau_v, e_v),
+            w: Step2::new(tau_w, fmath::exp(-tau_w)),
+        }
+    }
 }
 
 impl DrydenFilters {
@@ -142,24 +202,13 @@ impl DrydenFilters {
         }
     }
 
-    /// Advance by `dt` [s] at airspeed `v` [m/s] (floored at 1 m/s) with `scales`.
-    pub fn advance(&mut self, dt: f64, v: f64, scales: &DrydenScales) {
-        let v = v.max(1.0);
-        let tau_u = dt * v / scales.l_u_m;
-        let tau_v = dt * v / scales.l_v_m;
-        let tau_w = dt * v / scales.l_w_m;
-        let e_u = fmath::exp(-tau_u);
-        // L_u = L_v in the low-altitude model: one exponential for both
-        let e_v = if tau_v == tau_u {
-            e_u
-        } else {
-            fmath::exp(-tau_v)
-        };
+    /// One exact step with the update `step` (five normal draws: u, v, v, w, w).
+    pub fn advance(&mut self, step: &DrydenStep) {
         let g = &mut self.gauss;
         let n = [g.next(), g.next(), g.next(), g.next(), g.next()];
-        step1(&mut self.eta_u, e_u, n[0]);
-        step2(&mut self.eta_v, tau_v, e_v, n[1], n[2]);
-        step2(&mut self.eta_w, tau_w, fmath::exp(-tau_w), n[3], n[4]);
+        self.eta_u = step.a_u * self.eta_u + step.s_u * n[0];
+        step.v.apply(&mut self.eta_v, n[1], n[2]);
+        step.w.apply(&mut self.eta_w, n[3], n[4]);
     }
 
     /// Turbulence (u along the mean flow, v lateral, w up) [m/s] for `scales`.

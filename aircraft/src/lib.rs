@@ -73,4 +73,4 @@ pub use nav::{NavConfig, NavMeasurement, NavSensor};
 pub use params::AircraftParams;
 pub use state::{AircraftState, Work};
 pub use tether::TetherLaw;
-pub use wind::{Shear, Wind, WindConfig};
+pub use wind::{Shear, Wind, WindConfig, TURBULENCE_GRID_S};

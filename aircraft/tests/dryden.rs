@@ -203,3 +203,56 @@ fn wind_velocity_is_mean_plus_shear_plus_turbulence_plus_gust() {
         / n as f64;
     assert!((integral + 4.0 * 1.5).abs() < 1e-6);
 }
+
+/// The turbulence has a time grid of its own (`TURBULENCE_GRID_S`): the
+/// realisation does not depend on the caller's steps. Advanced in 5 ms
+/// steps or in 80 ms steps (at the same airspeed and height), the values at
+/// common instants agree to round-off, and the mean over a long step equals
+/// the mean of the short steps' means in it (the piecewise-linear process);
+/// that mean is the process's integral (checked by a fine quadrature).
+#[test]
+fn the_realisation_does_not_depend_on_the_callers_steps() {
+    let (mut a, mut b) = (wind(5), wind(5));
+    let mut t = 0.0;
+    let mut worst = 0.0f64;
+    let mut worst_mean = 0.0f64;
+    for k in 1..=200 {
+        let t1 = k as f64 * 0.08;
+        b.advance_to(t1, V, Z).unwrap();
+        let mut sum = Vector3::zeros();
+        for j in 1..=16 {
+            let tj = t1 - 0.08 + j as f64 * 0.005;
+            a.advance_to(tj, V, Z).unwrap();
+            sum += a.turbulence_mean(tj - 0.005, tj) * 0.005;
+        }
+        worst = worst.max((a.turbulence_at(t1) - b.turbulence_at(t1)).norm());
+        worst = worst.max((a.turbulence() - b.turbulence()).norm());
+        let mb = b.turbulence_mean(t, t1);
+        worst_mean = worst_mean.max((sum / 0.08 - mb).norm());
+        // the mean is the integral of the interpolated process
+        let n = 4000;
+        let q: Vector3<f64> = (0..n)
+            .map(|i| b.turbulence_at(t + (i as f64 + 0.5) * 0.08 / n as f64))
+            .sum::<Vector3<f64>>()
+            / n as f64;
+        assert!((q - mb).norm() < 1e-7, "quadrature {q:?} vs mean {mb:?}");
+        t = t1;
+    }
+    assert!(worst < 1e-12, "values differ by {worst}");
+    assert!(worst_mean < 1e-12, "means differ by {worst_mean}");
+    // at the grid points the samples themselves, between them linear
+    let w = wind(9);
+    let mut w2 = w.clone();
+    w2.advance_to(0.04, V, Z).unwrap();
+    let (s0, s1, s2) = (
+        w2.turbulence_at(0.0),
+        w2.turbulence_at(0.02),
+        w2.turbulence_at(0.04),
+    );
+    assert_eq!(s0, *w.turbulence());
+    assert!((w2.turbulence_at(0.03) - (s1 + s2) * 0.5).norm() < 1e-14);
+    assert!((w2.turbulence_mean(0.0, 0.04) - (s0 + s1 * 2.0 + s2) * 0.25).norm() < 1e-14);
+    // a step back in time is refused by name
+    assert_eq!(w2.advance_to(0.03, V, Z).unwrap_err().field, "t");
+    assert_eq!(w2.advance_to(f64::NAN, V, Z).unwrap_err().field, "t");
+}

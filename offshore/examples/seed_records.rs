@@ -4,10 +4,11 @@
 //! stop and every margin, for comparing two builds with
 //! `scripts/compare-seed-records.py`.
 //!
-//! `cargo run --release -p elektrail-offshore --example seed_records -- CASE N > out.jsonl`
+//! `cargo run --release -p elektrail-offshore --example seed_records -- CASE N [COUPLING] > out.jsonl`
 //! with CASE one of `barge_hs2`, `barge_hs4`, `semisub_windy` (Hs 2 m, Tp 8 s,
 //! W20 8 m/s headwind, Dryden), seeds 0 … N−1 (the bench's scenarios, rail
-//! point (0, 0, 5) m).
+//! point (0, 0, 5) m); COUPLING (optional) sets `Coupling` fields on top of
+//! the defaults, `field=value,…` (e.g. `dt_approach_s=0.005,dt_s=0.005`).
 use elektrail_aircraft::{DrydenConfig, WindConfig};
 use elektrail_offshore::{land, LandingInputs};
 use wave_motion::{PlatformMotionConfig, PlatformPreset};
@@ -45,6 +46,26 @@ fn main() {
             std::process::exit(2);
         }
     };
+    let mut inp = inp;
+    for kv in args
+        .get(3)
+        .map_or("", String::as_str)
+        .split(',')
+        .filter(|s| !s.is_empty())
+    {
+        let (k, v) = kv.split_once('=').expect("COUPLING: field=value,…");
+        let v: f64 = v.parse().expect("COUPLING: a number");
+        let c = &mut inp.coupling;
+        match k {
+            "dt_approach_s" => c.dt_approach_s = v,
+            "dt_s" => c.dt_s = v,
+            "dt_window_s" => c.dt_window_s = v,
+            "dt_rail_s" => c.dt_rail_s = v,
+            "rtol" => c.rtol = v,
+            "deck_node_s" => c.deck_node_s = v,
+            other => panic!("COUPLING: unknown field {other}"),
+        }
+    }
     for s in 0..n {
         let r = land(&inp, s).unwrap();
         let rel = r.at_capture.unwrap_or(r.best_in_window);

@@ -50,10 +50,12 @@ pub fn start(
     Ok((ac, wind, nav))
 }
 
-/// One coupling step `t → t + h` of a free aircraft: the turbulence advances
-/// by `h` at the aircraft's airspeed and height, the air velocity at the
-/// aircraft's position at `t` and the external force `f_ext` (the tether) are
-/// held over the step. Returns nothing; the caller pushes the new true state
+/// One coupling step `t → t + h` of a free aircraft: the turbulence is
+/// advanced to `t + h` (its grid samples drawn at the aircraft's airspeed and
+/// height at `t`; `elektrail_aircraft::TURBULENCE_GRID_S`), the air velocity
+/// at the aircraft's position at `t` with the turbulence's mean over the step
+/// and the external force `f_ext` (the tether) are held over the step.
+/// Returns nothing; the caller pushes the new true state
 /// to the navigation sensor when the aircraft is the one measured. An
 /// aircraft state the model refuses (non-finite, outside its envelope) is
 /// [`OffshoreError::Refused`], as in the take-off's climb-out.
@@ -66,10 +68,11 @@ pub fn advance_aircraft(
 ) -> Result<(), OffshoreError> {
     let s = a.state();
     let pos = s.pos;
+    let t1 = t + h;
     // the inputs were validated and h is the landing's own step: what the
     // aircraft model refuses here is the state this sample flew into
-    wind.advance(h, s.airspeed, s.pos.z)
+    wind.advance_to(t1.max(wind.time()), s.airspeed, s.pos.z)
         .map_err(OffshoreError::Refused)?;
-    let w = wind.velocity_at(t, &pos);
+    let w = wind.velocity_over(t, t1, &pos);
     a.step(h, &w, f_ext).map_err(OffshoreError::Refused)
 }
