@@ -369,7 +369,8 @@ impl Wind {
             return Vector3::zeros();
         }
         let (x0, x1) = (t0 * GRID_RATE, t1 * GRID_RATE);
-        if !(x1 - x0 > GRID_EPS) {
+        let d = x1 - x0;
+        if !(d > GRID_EPS && d.is_finite()) {
             return self.at_grid(x0);
         }
         // the grid interval of x0 (a point within GRID_EPS below a grid
@@ -379,14 +380,32 @@ impl Wind {
             // inside one interval: the midpoint's value
             return self.at_grid(0.5 * (x0 + x1));
         }
-        let mut acc = self.at_grid(0.5 * (x0 + c)) * (c - x0);
-        let mut a = c;
-        while x1 - a > GRID_EPS {
-            let b = if x1 - a < 1.0 + GRID_EPS { x1 } else { a + 1.0 };
+        // held before the first and after the last kept sample (so the
+        // loop below runs over the kept samples only, whatever the span)
+        let n = self.samples.len();
+        let (first, last) = (self.k0 as f64, (self.k0 + n - 1) as f64);
+        let mut acc = Vector3::zeros();
+        let mut a = x0;
+        if a < first {
+            let e = if x1 < first { x1 } else { first };
+            acc += self.samples[0] * (e - a);
+            a = e;
+        }
+        let mut end = x1;
+        if end > last && a < last {
+            acc += self.samples[n - 1] * (end - last);
+            end = last;
+        } else if end > last {
+            acc += self.samples[n - 1] * (end - a);
+            a = end;
+        }
+        while end - a > GRID_EPS {
+            let c = floor_pos(a.max(0.0) + GRID_EPS) + 1.0;
+            let b = if end - c < GRID_EPS { end } else { c };
             acc += self.at_grid(0.5 * (a + b)) * (b - a);
             a = b;
         }
-        acc / (x1 - x0)
+        acc / d
     }
 
     /// The turbulence velocity (frame A) at [`Wind::time`] [m/s].

@@ -256,3 +256,16 @@ fn the_realisation_does_not_depend_on_the_callers_steps() {
     assert_eq!(w2.advance_to(0.03, V, Z).unwrap_err().field, "t");
     assert_eq!(w2.advance_to(f64::NAN, V, Z).unwrap_err().field, "t");
 }
+
+/// Means over spans beyond the kept samples end (held values, no loop over
+/// the span): an hour-long or infinite span is answered, not a hang.
+#[test]
+fn long_and_infinite_spans_are_answered() {
+    let mut w = wind(3);
+    w.advance_to(10.0, V, Z).unwrap();
+    let m = w.turbulence_mean(0.0, 3.6e3);
+    assert!(m.iter().all(|v| v.is_finite()));
+    assert!((m - *w.turbulence()).norm() < 1e-2 * (1.0 + w.turbulence().norm()));
+    let _ = w.turbulence_mean(0.0, f64::INFINITY);
+    let _ = w.turbulence_mean(f64::NAN, 1.0);
+}
