@@ -25,7 +25,10 @@ must be equal and every margin within its derived coupling tolerance
 (docs/fmi-layer.md "Coupling tolerance"; the same derivation as
 fmu-export/tests/coupling_tolerance/mod.rs): the extrapolation of the held
 inputs over the communication step, with the largest changes of the FMUs'
-outputs over one step measured in this run. Exit 1 otherwise.
+outputs over one step measured in this run, against the same landing on the
+platform's exact motion (`coupling.deck_node_s` = 0, what PlatformMotion.fmu
+gives), and against the record itself plus the record's own deck-node error
+(its margins' distance to that landing). Exit 1 otherwise.
 """
 import argparse
 import csv
@@ -142,8 +145,25 @@ def derived_tolerance(ch, rec):
         m = rec["margins"][key]
         m = 0.0 if m is None else m
         t[key] = max(1.0 - m, 0.0) * 2.0 * dv_x / rec["v_sync_m_s"] + (car_pos + track_pos) / rec["rail_length_m"]
-    floor = 2.4e-7 / tol["dz_m"]  # the landing's own 0.2 s deck nodes
-    return {k: v + floor for k, v in t.items()}
+    return t
+
+
+def margin(rec, key):
+    """A record's margin as ElektRail outputs it (not judged: NOT_JUDGED)."""
+    m = rec["margins"][key]
+    return NOT_JUDGED if m is None or m == -math.inf else max(m, NOT_JUDGED)
+
+
+def deck_node_error(rec, exact):
+    """{margin key: |Δ|} between the record (deck nodes every coupling.deck_node_s)
+    and the same landing on the exact deck (coupling_tolerance::deck_node_error)."""
+    same = (rec["result"], rec["first_failed"], rec["wave_off"]) == (
+        exact["result"], exact["first_failed"], exact["wave_off"])
+    a, b = rec["capture_time_s"], exact["capture_time_s"]
+    if not same or (a is None) != (b is None) or (a is not None and abs(a - b) >= 1e-9):
+        sys.exit("the landing's deck nodes move its decision or capture instant")
+    return {k: 0.0 if margin(rec, k) == margin(exact, k) else abs(margin(rec, k) - margin(exact, k))
+            for k in rec["margins"]}
 
 
 def read_ssd(ssp, into):
@@ -233,6 +253,19 @@ def main():
         if rc not in (0, 1):
             sys.exit(f"elektrail land failed to run (exit {rc}): {' '.join(cmd)}")
         rec = json.load(open(os.path.join(tmp, "land.json")))
+        # the same landing on the platform's exact motion (deck synthesised at
+        # every evaluation), as PlatformMotion.fmu gives it
+        inputs = dict(rec["inputs"])
+        inputs["coupling"] = dict(inputs["coupling"], deck_node_s=0.0)
+        with open(os.path.join(tmp, "exact_inputs.json"), "w") as f:
+            json.dump(inputs, f)
+        cmd = [a.elektrail, "land", "--inputs", os.path.join(tmp, "exact_inputs.json"),
+               "--seed", str(seed), "--record", os.path.join(tmp, "exact.json")]
+        rc = subprocess.run(cmd, stdout=subprocess.DEVNULL).returncode
+        if rc not in (0, 1):
+            sys.exit(f"elektrail land failed to run (exit {rc}): {' '.join(cmd)}")
+        exact = json.load(open(os.path.join(tmp, "exact.json")))
+        node = deck_node_error(rec, exact)
 
         s = {n: Slave(n, fmu, p, tmp) for n, (fmu, p) in comps.items()}
         e = s["ElektRail"]
@@ -258,12 +291,19 @@ def main():
         first_failed = FIRST_FAILED[e.get("landing.first_failed")]
         wave_off = bool(e.get("wave_off"))
         stop = e.get("landing.stop_x")
-        tols = derived_tolerance(ch, rec)
+        derived = derived_tolerance(ch, rec)
+        # against the landing on the exact deck: the derived tolerance alone
+        ratio_exact, key_exact = 0.0, None
+        for key, tk in derived.items():
+            got, want = e.get(f"landing.margin.{key}"), margin(exact, key)
+            d = 0.0 if got == want else abs(got - want)
+            if d / tk >= ratio_exact:
+                key_exact, ratio_exact = key, d / tk
+        # against the record: plus its deck-node error
+        tols = {k: v + node[k] for k, v in derived.items()}
         worst_key, worst, ratio = None, 0.0, 0.0
         for key, tk in tols.items():
-            want = rec["margins"][key]
-            got = e.get(f"landing.margin.{key}")
-            want = NOT_JUDGED if want is None or want == -math.inf else max(want, NOT_JUDGED)
+            got, want = e.get(f"landing.margin.{key}"), margin(rec, key)
             d = 0.0 if got == want else abs(got - want)
             worst = max(worst, d)
             if d / tk >= ratio:
@@ -275,7 +315,8 @@ def main():
         print(f"FMUs (fmpy):    result {result}, first_failed {first_failed}, wave_off {wave_off}, "
               f"capture at {e.get('landing.capture_time'):.3f} s, stop at {stop:.4f} m")
         print(f"max |Δ margin| {worst:.3e}, |Δ stop| {dstop:.3e} m; worst |Δ margin| / derived tolerance "
-              f"{ratio:.3f} ({worst_key}, tolerance {tols[worst_key]:.2e})")
+              f"{ratio:.3f} ({worst_key}, tolerance {tols[worst_key]:.2e}, of which the record's deck nodes "
+              f"{node[worst_key]:.2e}); against the landing on the exact deck {ratio_exact:.3f} ({key_exact})")
         for sl in s.values():
             sl.fmu.terminate()
             sl.fmu.freeInstance()
@@ -293,6 +334,9 @@ def main():
         bad.append(f"wave_off {wave_off} vs {rec['wave_off']}")
     if ratio > 1.0:
         bad.append(f"margin {worst_key} differs by {ratio:.3f} of its derived tolerance {tols[worst_key]:.2e}")
+    if ratio_exact > 1.0:
+        bad.append(f"margin {key_exact} differs from the exact-deck landing's by {ratio_exact:.3f} "
+                   f"of its derived tolerance {derived[key_exact]:.2e}")
     if bad:
         sys.exit("the FMUs' landing differs from elektrail land's: " + "; ".join(bad))
 

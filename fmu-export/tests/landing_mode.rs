@@ -17,9 +17,11 @@
 mod common;
 mod coupling_tolerance;
 
-use coupling_tolerance::{derived_tolerance, sum, worst_ratio, Changes, SERIES};
+use coupling_tolerance::{
+    deck_node_error, derived_tolerance, exact_deck, margins_of, sum, worst_ratio, Changes, SERIES,
+};
 
-use elektrail_fmu::models::elektrail_landing::{first_failed_code, MARGIN_KEYS, MARGIN_NOT_JUDGED};
+use elektrail_fmu::models::elektrail_landing::{first_failed_code, MARGIN_KEYS};
 use elektrail_fmu::models::{self, ModelEntry};
 use elektrail_fmu::variables::VarType;
 use elektrail_offshore::{land, LandingInputs, LandingRecord, Outcome, Seeds};
@@ -226,14 +228,6 @@ fn margin_diff(a: &[f64; 12], b: &[f64; 12]) -> f64 {
         .fold(0.0, f64::max)
 }
 
-fn record_margins(r: &LandingRecord) -> [f64; 12] {
-    let mut m = [0.0; 12];
-    for (v, c) in m.iter_mut().zip(MARGIN_KEYS) {
-        *v = r.margins[c.key()].max(MARGIN_NOT_JUDGED);
-    }
-    m
-}
-
 /// One side of a comparison: its decision, capture instant and margins.
 struct Side<'a> {
     name: &'a str,
@@ -252,7 +246,7 @@ impl<'a> Side<'a> {
                 r.wave_off,
             ),
             capture_time: r.capture_time_s,
-            margins: record_margins(r),
+            margins: margins_of(r),
         }
     }
     fn of_coupled(c: &'a Coupled, name: &'a str) -> Self {
@@ -483,13 +477,25 @@ fn coupled_landing_mode_is_the_landing_at_1_and_20_ms() {
         ),
     ];
     let (mut worst_land, mut worst_step) = ((0.0f64, ""), (0.0f64, ""));
+    let (mut worst_exact, mut worst_node) = ((0.0f64, ""), 0.0f64);
     let mut failed = 0;
     let mut edge_cases: Vec<String> = Vec::new();
     for (name, inp, seeds) in &cases {
         for &seed in seeds {
             let rec = land(inp, seed).unwrap();
+            // the same landing on the exact deck (what the FMUs carry), and
+            // land's own deck-node error against it (coupling_tolerance)
+            let exact = land(&exact_deck(inp), seed).unwrap();
+            let node = deck_node_error(&rec, &exact);
+            let node_max = node.iter().fold(0.0f64, |a, &b| a.max(b));
+            worst_node = worst_node.max(node_max);
+            println!(
+                "{name} seed {seed}: land's deck nodes ({} s) against the exact deck: max |Δ margin| {node_max:.2e}, |Δ stop| {:.2e} m",
+                rec.inputs.coupling.deck_node_s,
+                (rec.stop_x_m - exact.stop_x_m).abs()
+            );
             failed += (rec.result == Outcome::Failed) as usize;
-            let want = record_margins(&rec);
+            let want = margins_of(&rec);
             let runs: Vec<Coupled> = [0.001, 0.005, 0.02]
                 .into_iter()
                 .map(|h| run_coupled(inp, seed, h))
@@ -500,6 +506,18 @@ fn coupled_landing_mode_is_the_landing_at_1_and_20_ms() {
                 .collect();
             for (c, tol) in runs.iter().zip(&tols) {
                 let h = c.h;
+                // against the landing on the exact deck: the derived tolerance alone
+                let (_, ratio, key) = check(
+                    &format!("{name} seed {seed} H {h} against land on the exact deck"),
+                    &Side::of_land(&exact),
+                    &Side::of_coupled(c, "FMUs"),
+                    tol,
+                );
+                if ratio > worst_exact.0 {
+                    worst_exact = (ratio, key);
+                }
+                // against land's record: plus its deck-node error
+                let tol = &sum(tol, &node);
                 let dm = margin_diff(&c.margins, &want);
                 let (ratio, key) = worst_ratio(&c.margins, &want, tol);
                 println!(
@@ -550,8 +568,8 @@ fn coupled_landing_mode_is_the_landing_at_1_and_20_ms() {
         edge_cases.len()
     );
     println!(
-        "worst |Δ margin|/derived tolerance: vs land {:.3} ({}), 1 ms vs 20 ms {:.3} ({})",
-        worst_land.0, worst_land.1, worst_step.0, worst_step.1
+        "worst |Δ margin|/derived tolerance: vs land on the exact deck {:.3} ({}), vs land (+ its deck-node error, at most {worst_node:.2e}) {:.3} ({}), 1 ms vs 20 ms {:.3} ({})",
+        worst_exact.0, worst_exact.1, worst_land.0, worst_land.1, worst_step.0, worst_step.1
     );
 }
 

@@ -839,8 +839,9 @@ fn landing_seed_gives_the_sea_of_the_landing() {
                 let d = (s.get_f64("deck.pitch").unwrap() - r.deck_pitch_rad).abs();
                 max_d = max_d.max(d);
                 max_pitch = max_pitch.max(r.deck_pitch_rad.abs());
-                // rows on a synthesis node (multiples of 0.2 s): no interpolation
-                if ((t / 0.2).round() * 0.2 - t).abs() < 1e-9 {
+                // rows on a synthesis node (multiples of deck_node_s): no interpolation
+                let node = record.inputs.coupling.deck_node_s;
+                if ((t / node).round() * node - t).abs() < 1e-9 {
                     n_node += 1;
                     max_d_node = max_d_node.max(d);
                 }
@@ -856,11 +857,11 @@ fn landing_seed_gives_the_sea_of_the_landing() {
             );
             assert!(max_pitch > 1e-3, "the semisub pitches in Hs 2.5 m");
             if landing_seed {
-                // quintic Hermite over 0.2 s nodes (the deck unit test asserts
-                // < 1e-7 of the range for the motion); rounding at the nodes
-                assert!(max_d < 1e-7 * max_pitch, "seed {seed}: {max_d:e}");
+                // quintic Hermite over 0.4 s nodes (the deck unit test asserts
+                // < 3e-6 of the range for the motion); rounding at the nodes
+                assert!(max_d < 3e-6 * max_pitch, "seed {seed}: {max_d:e}");
                 assert!(
-                    n_node >= 2 && max_d_node < 1e-15,
+                    n_node >= 1 && max_d_node < 1e-15,
                     "seed {seed}: {n_node} nodes {max_d_node:e}"
                 );
             } else {
@@ -945,7 +946,8 @@ fn campaign_seeds_beyond_32_bits_through_landing_seed_u64() {
             n > 50 && max_pitch > 1e-4,
             "{n} rows, max pitch {max_pitch:e}"
         );
-        assert!(max_d < 1e-7 * max_pitch, "seed {seed}: {max_d:e}");
+        // quintic Hermite over 0.4 s nodes (the deck unit test: < 3e-6 of the range)
+        assert!(max_d < 3e-6 * max_pitch, "seed {seed}: {max_d:e}");
     }
     // "11" is sea.landing_seed 11; sea.landing_seed 5 alone is another sea
     let a = slave(&[("sea.landing_seed", Value::Integer(11))]);
@@ -1040,7 +1042,7 @@ fn landing_sea_slave<'a>(api: &'a Fmi2Api, seed: u64, t_start: f64, start: f64) 
 /// at full rate (`DeckSampler` with `full_rate`: `sample(t_sea_start_s + τ)`)
 /// for startTime 0, and within 1e-12 for startTime 100 s (the sea's time is
 /// `sea.t_start + (t - startTime)`, rounded once more); (2) the sampler the
-/// landing actually uses (0.2 s nodes, quintic Hermite): on the nodes within
+/// landing actually uses (0.4 s nodes, quintic Hermite): on the nodes within
 /// 1e-12, between them within its interpolation error; (3) the `deck.pitch`
 /// that `land_with_trace` records at every row from the release, as for
 /// `sea.landing_seed` above, and far from it with `sea.t_start` = 0.
@@ -1079,7 +1081,8 @@ fn sea_t_start_is_the_landings_t_sea_start() {
                     assert_eq!(got[i].to_bits(), want[i].to_bits(), "{name} at τ = {tau}");
                 }
                 let lin = rigid_of(&interpolated.rigid(tau));
-                let on_node = ((tau / 0.2).round() * 0.2 - tau).abs() < 1e-9;
+                let node = inp.coupling.deck_node_s;
+                let on_node = ((tau / node).round() * node - tau).abs() < 1e-9;
                 for i in 0..18 {
                     let d = (got[i] - lin[i]).abs();
                     range[i] = range[i].max(want[i].abs());
@@ -1104,10 +1107,11 @@ fn sea_t_start_is_the_landings_t_sea_start() {
     );
     assert!(max_full_100 <= 1e-12, "startTime 100: {max_full_100:e}");
     assert!(
-        n_node >= 50 && max_node <= 1e-12,
+        n_node >= 25 && max_node <= 1e-12,
         "{n_node} nodes: {max_node:e}"
     );
-    assert!(max_interp < 1e-5, "interpolation: {max_interp:e}");
+    // 0.4 s nodes: measured 3.2e-5 (the acceleration's h⁴; 0.2 s: 2e-6)
+    assert!(max_interp < 1e-4, "interpolation: {max_interp:e}");
     // (3) the deck pitch the landing records
     let (record, trace) = land_with_trace(&inp, seed).unwrap();
     let rows: Vec<_> = trace

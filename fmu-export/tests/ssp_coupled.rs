@@ -9,9 +9,11 @@
 mod common;
 mod coupling_tolerance;
 
-use coupling_tolerance::{derived_tolerance, sum, worst_ratio, Changes, SERIES};
+use coupling_tolerance::{
+    deck_node_error, derived_tolerance, exact_deck, margins_of, sum, worst_ratio, Changes, SERIES,
+};
 
-use elektrail_fmu::models::elektrail_landing::{first_failed_code, MARGIN_KEYS, MARGIN_NOT_JUDGED};
+use elektrail_fmu::models::elektrail_landing::{first_failed_code, MARGIN_KEYS};
 use elektrail_fmu::models::{self, ModelEntry};
 use elektrail_fmu::ssp::{bindings, connections, write_ssp, Bound, SEED};
 use elektrail_fmu::variables::VarType;
@@ -189,13 +191,17 @@ fn run(h: f64, edits: &[(&str, &str, Bound)]) -> Outcome {
 
 /// The landing the SSD describes, in-process: `elektrail land --hs 2.5
 /// --tp 8 --seed 11` (semisub, rail point (20, 0, 15) m, the CLI's sea), or
-/// with the given sea, rail height and seed.
+/// with the given sea, rail height and seed; and the same landing on the
+/// platform's exact motion (`coupling_tolerance::exact_deck`).
 fn the_landing(
     hs: f64,
     preset: wave_motion::PlatformPreset,
     rail: (f64, f64),
     seed: u64,
-) -> elektrail_offshore::LandingRecord {
+) -> (
+    elektrail_offshore::LandingRecord,
+    elektrail_offshore::LandingRecord,
+) {
     use wave_motion::{PlatformMotionConfig, RailConfig};
     let mut sea = PlatformMotionConfig::preset(hs, 8.0, preset, 0).unwrap();
     sea.rail = RailConfig {
@@ -208,7 +214,10 @@ fn the_landing(
         sea: Some(sea),
         ..Default::default()
     };
-    elektrail_offshore::land(&inp, seed).unwrap()
+    (
+        elektrail_offshore::land(&inp, seed).unwrap(),
+        elektrail_offshore::land(&exact_deck(&inp), seed).unwrap(),
+    )
 }
 
 fn max_diff(a: &[f64; 12], b: &[f64; 12]) -> f64 {
@@ -249,11 +258,16 @@ fn the_ssd_system_is_the_landing_at_1_and_20_ms() {
         ),
     ];
     let mut failed = 0;
-    for (name, edits, rec) in &cases {
-        let mut want = [0.0; 12];
-        for (v, c) in want.iter_mut().zip(MARGIN_KEYS) {
-            *v = rec.margins[c.key()].max(MARGIN_NOT_JUDGED);
-        }
+    for (name, edits, (rec, exact)) in &cases {
+        let want = margins_of(rec);
+        // land's own deck-node error (coupling_tolerance)
+        let node = deck_node_error(rec, exact);
+        println!(
+            "{name}: land's deck nodes ({} s) against the exact deck: max |Δ margin| {:.2e}, |Δ stop| {:.2e} m",
+            rec.inputs.coupling.deck_node_s,
+            node.iter().fold(0.0f64, |a, &b| a.max(b)),
+            (rec.stop_x_m - exact.stop_x_m).abs()
+        );
         let result = match rec.result {
             elektrail_offshore::Outcome::Success => 1,
             elektrail_offshore::Outcome::Failed => 2,
@@ -266,6 +280,15 @@ fn the_ssd_system_is_the_landing_at_1_and_20_ms() {
             .collect();
         for (o, tol) in runs.iter().zip(&tols) {
             let h = o.changes.h;
+            // against the landing on the exact deck: the derived tolerance alone
+            let (ratio, key) = worst_ratio(&o.margins, &margins_of(exact), tol);
+            println!("{name}, H = {h} s: worst |Δ|/derived tolerance against land on the exact deck {ratio:.3} ({key})");
+            assert!(
+                ratio <= 1.0,
+                "{name} H {h}: {key} at {ratio} of its tolerance against land on the exact deck"
+            );
+            // against land's record: plus its deck-node error
+            let tol = &sum(tol, &node);
             let (dm, ds) = (max_diff(&o.margins, &want), (o.stop_x - rec.stop_x_m).abs());
             let (ratio, key) = worst_ratio(&o.margins, &want, tol);
             println!(

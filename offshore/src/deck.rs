@@ -1,7 +1,7 @@
 //! Deck kinematics where the carriage is.
 //!
 //! The platform's rigid-body motion is synthesised sparsely (every
-//! [`DeckSampler::node_s`], default 0.2 s = `Coupling::deck_node_s`; the
+//! [`DeckSampler::node_s`], default 0.4 s = `Coupling::deck_node_s`; the
 //! successive nodes by the phasor recurrence of
 //! `wave_motion::PlatformMotion::rigid_series`, no sin/cos per node, only
 //! the six DOFs' outputs: no wave elevation, no reference-rail kinematics) and
@@ -9,8 +9,10 @@
 //! quintic Hermite polynomials that match displacement, velocity and
 //! acceleration at both nodes (the synthesis gives all three exactly), so the
 //! interpolated velocity and acceleration are the derivatives of the
-//! interpolated displacement. Platform periods are ≥ 4 s; the error against
-//! full-rate synthesis is measured in the tests and the landing benchmark.
+//! interpolated displacement. Platform periods are ≥ 4 s; the error is
+//! bounded by the motion's sixth derivative ([`hermite5_error_bound`]) and
+//! measured against full-rate synthesis in the tests and the landing
+//! benchmark.
 //!
 //! From the rigid motion, [`DeckPoint::at`] gives the rail kinematics at the
 //! carriage's *current* position along the rail (the lever arm of pitch and
@@ -188,6 +190,24 @@ impl DeckSampler {
 /// co-simulation's communication points ([`crate::landing_controller::ExtrapolatedMotion`]).
 pub(crate) fn hermite5_between(a: &RigidMotion, b: &RigidMotion, h: f64, s: f64) -> RigidMotion {
     Hermite5::new(a, b, h).at(s)
+}
+
+/// Bounds on the error of the quintic Hermite interpolant ([`Hermite5`]) of
+/// a function f over an interval of length `h` [s] in (displacement,
+/// velocity, acceleration), given `m6` ≥ max |f⁽⁶⁾| on it (for platform
+/// motion `wave_motion::PlatformMotion::derivative_bound(dof, 6)`):
+/// `m6 h⁶/46080`, `m6 h⁵/1920`, `m6 h⁴/96`.
+///
+/// The error e = f − p and its first two derivatives vanish at both ends, so
+/// (Hermite's remainder) e(t) = f⁽⁶⁾(ξ)/6! (t−a)³(t−b)³, at most (h/2)⁶
+/// in the product. By Rolle e′ has a third zero c inside, so p′ interpolates
+/// f′ at a, a, c, b, b: e′ = f⁽⁶⁾(ξ′)/5! (t−a)²(t−c)(t−b)², ≤ (h/2)⁴ h; and
+/// e″ has zeros a < d₁ < d₂ < b (Rolle on e′), so e″ = f⁽⁶⁾(ξ″)/4!
+/// (t−a)(t−d₁)(t−d₂)(t−b), ≤ (h/2)² h². The error scales as h⁶, h⁵, h⁴.
+pub fn hermite5_error_bound(m6: f64, h: f64) -> [f64; 3] {
+    let h2 = h * h;
+    let h4 = h2 * h2;
+    [m6 * h4 * h2 / 46080.0, m6 * h4 * h / 1920.0, m6 * h4 / 96.0]
 }
 
 /// The quintic Hermite interpolant of one interval in power form: per DOF
@@ -443,33 +463,64 @@ mod tests {
     }
 
     /// Interpolated deck vs full-rate synthesis, barge (shortest periods) in
-    /// a steep short sea: errors relative to the signal's range.
+    /// a steep short sea, at the default node spacing and the largest one
+    /// `Coupling::validate` accepts: every DOF's displacement, velocity and
+    /// acceleration error within the Hermite bound of its sixth derivative
+    /// ([`hermite5_error_bound`]), and small against the signal's range.
     #[test]
     fn sparse_sampling_error_vs_full_rate() {
+        use wave_motion::Dof;
         let m = motion(4.0, 6.0, PlatformPreset::Barge);
-        let node_s = crate::Coupling::default().deck_node_s;
-        let mut sparse = DeckSampler::new(Some(m.clone()), 100.0, node_s, 0.0);
-        let mut full = DeckSampler::new(Some(m), 100.0, node_s, 0.0);
-        full.full_rate = true;
-        let (mut e_heave, mut e_acc, mut r_heave, mut r_acc) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
-        for i in 0..4000 {
-            let t = i as f64 * 0.00237;
-            let a = sparse.rigid(t);
-            let b = full.rigid(t);
-            e_heave = e_heave.max((a.disp[2] - b.disp[2]).abs());
-            e_acc = e_acc.max((a.acc[4] - b.acc[4]).abs());
-            r_heave = r_heave.max(b.disp[2].abs());
-            r_acc = r_acc.max(b.acc[4].abs());
+        for node_s in [crate::Coupling::default().deck_node_s, 0.5] {
+            let mut sparse = DeckSampler::new(Some(m.clone()), 100.0, node_s, 0.0);
+            let mut full = DeckSampler::new(Some(m.clone()), 100.0, node_s, 0.0);
+            full.full_rate = true;
+            // per DOF: max error and max |value| of (disp, vel, acc)
+            let (mut e, mut r) = ([[0.0f64; 3]; 6], [[0.0f64; 3]; 6]);
+            for i in 0..4000 {
+                let t = i as f64 * 0.00237;
+                let (a, b) = (sparse.rigid(t), full.rigid(t));
+                for d in 0..6 {
+                    for (k, (x, y)) in [
+                        (a.disp[d], b.disp[d]),
+                        (a.vel[d], b.vel[d]),
+                        (a.acc[d], b.acc[d]),
+                    ]
+                    .into_iter()
+                    .enumerate()
+                    {
+                        e[d][k] = e[d][k].max((x - y).abs());
+                        r[d][k] = r[d][k].max(y.abs());
+                    }
+                }
+            }
+            for dof in Dof::ALL {
+                let d = dof.index();
+                let bound = hermite5_error_bound(m.derivative_bound(dof, 6), node_s);
+                println!(
+                    "{node_s} s, {dof:?}: errors {:.2e} {:.2e} {:.2e} = {:.2} {:.2} {:.2} of the bound, {:.1e} {:.1e} {:.1e} of the range",
+                    e[d][0], e[d][1], e[d][2],
+                    e[d][0] / bound[0], e[d][1] / bound[1], e[d][2] / bound[2],
+                    e[d][0] / r[d][0], e[d][1] / r[d][1], e[d][2] / r[d][2]
+                );
+                for k in 0..3 {
+                    // the bound, plus round-off of the range's size
+                    assert!(
+                        e[d][k] <= bound[k] + 1e-12 * r[d][k],
+                        "{node_s} s {dof:?} derivative {k}: error {} above the bound {}",
+                        e[d][k],
+                        bound[k]
+                    );
+                }
+            }
+            let (h, p) = (Dof::Heave.index(), Dof::Pitch.index());
+            assert!(r[h][0] > 0.1 && r[p][2] > 1e-3, "the sea moves the barge");
+            // measured: 0.4 s heave 2.9e-7, pitch acc 3.1e-5 of the range;
+            // 0.5 s 1.1e-6, 7.5e-5
+            assert!(e[h][0] < 3e-6 * r[h][0], "heave {:?} of {:?}", e[h], r[h]);
+            assert!(e[p][2] < 3e-4 * r[p][2], "pitch {:?} of {:?}", e[p], r[p]);
+            assert!(sparse.n_synthesised < 100 && full.n_synthesised == 4000);
         }
-        println!("heave error {e_heave:.2e} of {r_heave:.3} m, pitch acc error {e_acc:.2e} of {r_acc:.2e} rad/s²");
-        assert!(r_heave > 0.1 && r_acc > 1e-3, "the sea moves the barge");
-        // measured at the default 0.2 s: 5e-9 and 2e-6 of the range
-        assert!(
-            e_heave < 1e-7 * r_heave,
-            "heave error {e_heave} of {r_heave}"
-        );
-        assert!(e_acc < 1e-4 * r_acc, "pitch acc error {e_acc} of {r_acc}");
-        assert!(sparse.n_synthesised < 100 && full.n_synthesised == 4000);
     }
 
     /// The kept heading sines are those of the geometry's heading, also

@@ -81,7 +81,13 @@ pub struct Coupling {
     /// ≤ 1.1e-5 m, every margin within 4.3e-5; docs/offshore-landing.md,
     /// "Speed").
     pub rtol: f64,
-    /// Spacing of the deck-motion synthesis nodes [s].
+    /// Spacing of the deck-motion synthesis nodes [s] (quintic Hermite in
+    /// between). Default 0.4 s (0.2 s until 24 Dec 2026; assumed, from a
+    /// convergence study against synthesis at every evaluation: 2000 seeds
+    /// each of calm, barge Hs 2 m and 4 m, semisub Hs 2 m with 8 m/s
+    /// headwind and Dryden: no per-seed result change, capture quantities
+    /// within 1.8e-5, every margin within 3.6e-5; docs/offshore-landing.md,
+    /// "Speed").
     pub deck_node_s: f64,
     /// Longest simulated time [s] (a bound, not a physical limit).
     pub t_max_s: f64,
@@ -95,7 +101,7 @@ impl Default for Coupling {
             dt_window_s: 0.005,
             dt_rail_s: 0.05,
             rtol: 1e-4,
-            deck_node_s: 0.2,
+            deck_node_s: 0.4,
             t_max_s: 120.0,
         }
     }

@@ -531,6 +531,19 @@ impl PlatformMotion {
         Ok(v)
     }
 
+    /// A bound on the `n`-th time derivative of `dof`'s motion over all t:
+    /// Σ |aᵢHᵢ| ωᵢⁿ (each component's amplitude of that derivative, all
+    /// in phase at worst) [m/sⁿ or rad/sⁿ]; 0 for a DOF without response.
+    /// E.g. n = 6 bounds the error of a quintic Hermite interpolant of the
+    /// motion (offshore `deck::hermite5_error_bound`).
+    pub fn derivative_bound(&self, dof: Dof, n: i32) -> f64 {
+        self.coef[dof.index()]
+            .iter()
+            .zip(self.field.components())
+            .map(|(c, w)| c.abs() * w.omega.powi(n))
+            .sum()
+    }
+
     /// Spectral moments of the *discretised* response of `dof`
     /// (Σ ½|aᵢHᵢ|² ωᵢⁿ): what an infinitely long record of this realisation gives.
     pub fn discrete_moments(&self, dof: Dof) -> SpectralMoments {

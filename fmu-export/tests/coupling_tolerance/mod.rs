@@ -38,15 +38,22 @@
 //! the carriage's margins (stop, peak accelerations, cord strain) are
 //! quantities of the BLLS deceleration that scale at most with the square of
 //! the relative speed v at the capture: ≤ (1 − margin) 2 Δv/v, Δv the dvx
-//! error, plus the carriage position error over the rail length; every
-//! margin has a floor of 2.4e-7 m over the smallest tolerance (the landing's
-//! own 0.2 s deck nodes, ≤ 2.4e-7 m).
+//! error, plus the carriage position error over the rail length.
+//!
+//! These bound a coupled run's distance to the landing on the platform's
+//! exact motion, which is what the FMUs carry (PlatformMotion's outputs at
+//! every communication point). `land` itself interpolates its deck between
+//! nodes `coupling.deck_node_s` apart (quintic Hermite, error O(node⁶) in
+//! displacement, O(node⁴) in acceleration): against `land`'s record a
+//! coupled run may differ by that too, the landing's own deck-node error,
+//! measured per landing as the margins' distance to the same landing on the
+//! exact deck ([`exact_deck`], [`deck_node_error`]; triangle inequality).
 #![allow(dead_code)]
 
-use elektrail_fmu::models::elektrail_landing::MARGIN_KEYS;
+use elektrail_fmu::models::elektrail_landing::{MARGIN_KEYS, MARGIN_NOT_JUDGED};
 use elektrail_offshore::criteria::wrap_pi;
 use elektrail_offshore::interface::VerticalFilter;
-use elektrail_offshore::LandingRecord;
+use elektrail_offshore::{LandingInputs, LandingRecord};
 
 /// UavApproach's outputs the tolerance needs at one communication point.
 pub const SERIES: [&str; 13] = [
@@ -212,8 +219,61 @@ pub fn derived_tolerance(c: &Changes, rec: &LandingRecord) -> [f64; 12] {
     for (i, k) in MARGIN_KEYS.iter().enumerate().skip(8) {
         t[i] = capture(rec.margins[k.key()]);
     }
-    let floor = 2.4e-7 / tol.dz_m;
-    t.map(|x| x + floor)
+    t
+}
+
+/// `inp` on the platform's exact motion: the deck synthesised at every
+/// evaluation (`coupling.deck_node_s = 0`) instead of interpolated between
+/// nodes, as the FMUs get it.
+pub fn exact_deck(inp: &LandingInputs) -> LandingInputs {
+    let mut e = inp.clone();
+    e.coupling.deck_node_s = 0.0;
+    e
+}
+
+/// A record's margins in `MARGIN_KEYS` order (a criterion not judged, −∞ in
+/// the record, as the FMU outputs it: `MARGIN_NOT_JUDGED`).
+pub fn margins_of(r: &LandingRecord) -> [f64; 12] {
+    let mut m = [0.0; 12];
+    for (v, c) in m.iter_mut().zip(MARGIN_KEYS) {
+        *v = r.margins[c.key()].max(MARGIN_NOT_JUDGED);
+    }
+    m
+}
+
+/// The landing's own deck-node error per margin (module docs): |Δ margin|
+/// between `land`'s record `rec` and the same landing on the exact deck
+/// `exact` (`land(&exact_deck(inp), seed)`). Panics unless both decide the
+/// same at the same capture instant (then the deck nodes moved the capture,
+/// and the margins of the two are of different instants: not an error bound).
+pub fn deck_node_error(rec: &LandingRecord, exact: &LandingRecord) -> [f64; 12] {
+    let instant = match (rec.capture_time_s, exact.capture_time_s) {
+        (Some(x), Some(y)) => (x - y).abs() < 1e-9,
+        (x, y) => x == y,
+    };
+    assert!(
+        instant
+            && (rec.result, &rec.first_failed, rec.wave_off)
+                == (exact.result, &exact.first_failed, exact.wave_off),
+        "the landing's deck nodes (deck_node_s {} s) move its decision or capture instant: {:?} {:?} {:?} at {:?} against {:?} {:?} {:?} at {:?} on the exact deck",
+        rec.inputs.coupling.deck_node_s,
+        rec.result,
+        rec.first_failed,
+        rec.wave_off,
+        rec.capture_time_s,
+        exact.result,
+        exact.first_failed,
+        exact.wave_off,
+        exact.capture_time_s
+    );
+    let (a, b) = (margins_of(rec), margins_of(exact));
+    std::array::from_fn(|i| {
+        if a[i] == b[i] {
+            0.0
+        } else {
+            (a[i] - b[i]).abs()
+        }
+    })
 }
 
 /// Largest ratio |Δ margin| / tolerance over the criteria (equal margins,
