@@ -149,9 +149,65 @@ impl Forces {
     }
 }
 
+/// √(x² + y²) without undue overflow or underflow, in IEEE operations only
+/// (the same bits on every machine, unlike the platform libm's `hypot`):
+/// Borges' corrected algorithm ("An improved algorithm for hypot(a, b)",
+/// ACM TOMS 2020, MyHypot3) with the scaling and thresholds of glibc ≥ 2.35's
+/// generic `hypot` (of which it gives the bits where that is built without
+/// FMA, as on x86-64; measured equal over 10⁸ random pairs, see the test).
+/// Error < 1 ulp.
+pub fn hypot(x: f64, y: f64) -> f64 {
+    // powers of two by their exponent bits
+    const SCALE: f64 = f64::from_bits((1023 - 600) << 52); // 2⁻⁶⁰⁰
+    const LARGE: f64 = f64::from_bits((1023 + 511) << 52); // 2⁵¹¹
+    const TINY: f64 = f64::from_bits((1023 - 511) << 52); // 2⁻⁵¹¹
+    const EPS: f64 = f64::from_bits((1023 - 54) << 52); // 2⁻⁵⁴
+                                                        // ax ≥ ay ≥ 0, squares representable
+    fn kernel(ax: f64, ay: f64) -> f64 {
+        let mut h = (ax * ax + ay * ay).sqrt();
+        let (t1, t2);
+        if h <= 2.0 * ay {
+            let delta = h - ay;
+            t1 = ax * (2.0 * delta - ax);
+            t2 = (delta - 2.0 * (ax - ay)) * delta;
+        } else {
+            let delta = h - ax;
+            t1 = 2.0 * delta * (ax - 2.0 * ay);
+            t2 = (4.0 * delta - ay) * ay + delta * delta;
+        }
+        h -= (t1 + t2) / (2.0 * h);
+        h
+    }
+    if !(x.is_finite() && y.is_finite()) {
+        return if x.is_infinite() || y.is_infinite() {
+            f64::INFINITY
+        } else {
+            x + y
+        };
+    }
+    let (x, y) = (x.abs(), y.abs());
+    let (ax, ay) = if x < y { (y, x) } else { (x, y) };
+    if ax > LARGE {
+        if ay <= ax * EPS {
+            return ax + ay;
+        }
+        return kernel(ax * SCALE, ay * SCALE) / SCALE;
+    }
+    if ay < TINY {
+        if ax >= ay / EPS {
+            return ax + ay;
+        }
+        return kernel(ax / SCALE, ay / SCALE) * SCALE;
+    }
+    if ay <= ax * EPS {
+        return ax + ay;
+    }
+    kernel(ax, ay)
+}
+
 /// `sin β`, `cos β` of the rope to the pulley (eqs. 11–12), with |x_bl| as in eqs. 15–19.
 pub fn beta(x_bl: f64, d: f64) -> (f64, f64) {
-    let r = x_bl.hypot(d);
+    let r = hypot(x_bl, d);
     if r == 0.0 {
         (0.0, 1.0)
     } else {
@@ -302,6 +358,96 @@ pub fn forces_trig(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Pairs (x, y) of random sign, mantissa and exponent in 2^[lo, hi).
+    fn pairs(n: usize, lo: i32, hi: i32) -> impl Iterator<Item = (f64, f64)> {
+        let mut st = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            st ^= st << 13;
+            st ^= st >> 7;
+            st ^= st << 17;
+            st
+        };
+        let mut draw = move || {
+            let (m, e) = (next(), next());
+            let exp = lo + (e % (hi - lo) as u64) as i32;
+            let v = (1.0 + (m >> 12) as f64 / (1u64 << 52) as f64) * 2f64.powi(exp);
+            if m & 1 == 1 {
+                -v
+            } else {
+                v
+            }
+        };
+        (0..n).map(move |_| (draw(), draw()))
+    }
+
+    /// √(x² + y²) to ≈ 1e-32 relative: x² + y² exactly as a double-double
+    /// (fused multiply–adds), one Newton correction of the rounded root.
+    /// For |x|, |y| in 2^[−500, 500) (no over/underflow of the squares).
+    fn hypot_ref(x: f64, y: f64) -> f64 {
+        let (xx, yy) = (x * x, y * y);
+        let (ex, ey) = (x.mul_add(x, -xx), y.mul_add(y, -yy));
+        let s = xx + yy;
+        let bb = s - xx;
+        let err = (xx - (s - bb)) + (yy - bb); // two-sum
+        let lo = err + ex + ey;
+        let r = s.sqrt();
+        // (s + lo − r²) / 2r, r² exactly by fma
+        let res = (s - r * r) - r.mul_add(r, -(r * r)) + lo;
+        r + res / (2.0 * r)
+    }
+
+    #[test]
+    fn hypot_is_within_an_ulp_and_handles_the_edges() {
+        let (mut worst, mut not_nearest, mut libm_worst) = (0.0f64, 0, 0.0f64);
+        for (x, y) in pairs(200_000, -60, 60).chain(pairs(50_000, -500, 500)) {
+            let (h, r) = (hypot(x, y), hypot_ref(x, y));
+            // the spacing of doubles at r (below a power of two: the finer one)
+            let ulp = r - f64::from_bits(r.to_bits() - 1);
+            let e = (h - r).abs() / ulp;
+            worst = worst.max(e);
+            not_nearest += (e > 0.5) as usize;
+            libm_worst = libm_worst.max((x.hypot(y) - r).abs() / ulp);
+        }
+        println!("worst {worst} ulp, {not_nearest} of 250000 not the nearest; platform libm's worst {libm_worst} ulp");
+        // Borges: correctly rounded in most cases, within 1 ulp always
+        assert!(
+            worst <= 1.0 && not_nearest < 250,
+            "hypot off by {worst} ulp, {not_nearest} not the nearest"
+        );
+        // widely varying and equal magnitudes, exact cases
+        assert_eq!(hypot(3.0, -4.0), 5.0);
+        assert_eq!(hypot(-0.0, 0.0), 0.0);
+        assert_eq!(hypot(1e10, 1e-10), 1e10);
+        assert_eq!(hypot(-7.5, 0.0), 7.5);
+        // beyond the squares' range: scaled, no overflow or underflow
+        assert_eq!(hypot(3e300, 4e300), 5e300);
+        let big = hypot(f64::MAX, f64::MAX);
+        assert!(big.is_infinite(), "{big}");
+        assert!((hypot(f64::MAX, 1.0) - f64::MAX).abs() == 0.0);
+        let tiny = hypot(3e-320, 4e-320);
+        assert!((tiny - 5e-320).abs() <= 1e-323, "{tiny:e}");
+        assert!((hypot(3e-200, 4e-200) - 5e-200).abs() <= 1e-215);
+        assert_eq!(hypot(f64::INFINITY, f64::NAN), f64::INFINITY);
+        assert_eq!(hypot(f64::NAN, f64::NEG_INFINITY), f64::INFINITY);
+        assert!(hypot(f64::NAN, 1.0).is_nan());
+    }
+
+    /// A measurement of this machine, not a property of the model: the
+    /// portable hypot against the platform's (glibc ≥ 2.35 without FMA gives
+    /// the same bits; other libms may not). `cargo test -p elektrail-model
+    /// --release -- --ignored hypot_bits`
+    #[test]
+    #[ignore]
+    fn hypot_bits_match_the_platform_libm() {
+        let mut differ = 0;
+        let n = 100_000_000;
+        for (x, y) in pairs(n, -30, 30) {
+            differ += (hypot(x, y).to_bits() != x.hypot(y).to_bits()) as usize;
+        }
+        println!("{differ} of {n} pairs differ from the platform libm's hypot");
+        assert_eq!(differ, 0);
+    }
 
     #[test]
     fn beta_geometry() {

@@ -224,6 +224,10 @@ pub(crate) struct Hermite5 {
     dp: [[f64; 5]; 6],
     /// a(s) = Σ ddp[j] s^j = x''(s) / h².
     ddp: [[f64; 4]; 6],
+    /// Whether the DOF moves: false where every coefficient is +0 (a DOF the
+    /// sea does not excite), whose Horner sums are +0 for any finite s, the
+    /// default [`RigidMotion`]'s value: not evaluated.
+    live: [bool; 6],
 }
 
 impl Hermite5 {
@@ -234,6 +238,7 @@ impl Hermite5 {
             p: [[0.0; 6]; 6],
             dp: [[0.0; 5]; 6],
             ddp: [[0.0; 4]; 6],
+            live: [true; 6],
         };
         let (ih, ih2) = (1.0 / h, 1.0 / (h * h));
         for i in 0..6 {
@@ -248,6 +253,8 @@ impl Hermite5 {
                 -6.0 * x0 - 3.0 * v0 - 0.5 * a0 + 6.0 * x1 - 3.0 * v1 + 0.5 * a1,
             ];
             out.p[i] = p;
+            // h > 0: all p +0 makes dp and ddp +0 too
+            out.live[i] = p.iter().any(|c| c.to_bits() != 0);
             out.dp[i] = [p[1], 2.0 * p[2], 3.0 * p[3], 4.0 * p[4], 5.0 * p[5]].map(|c| c * ih);
             out.ddp[i] = [2.0 * p[2], 6.0 * p[3], 12.0 * p[4], 20.0 * p[5]].map(|c| c * ih2);
         }
@@ -260,7 +267,7 @@ impl Hermite5 {
             c.iter().rev().fold(0.0, |acc, &c| acc * s + c)
         }
         let mut out = RigidMotion::default();
-        for i in 0..6 {
+        for i in (0..6).filter(|&i| self.live[i]) {
             out.disp[i] = horner(&self.p[i], s);
             out.vel[i] = horner(&self.dp[i], s);
             out.acc[i] = horner(&self.ddp[i], s);

@@ -131,6 +131,15 @@ impl RaoTable {
         for &w in &omega {
             positive("omega_rad_s", w, "omega_rad_s > 0")?;
         }
+        if let Some(v) = values
+            .iter()
+            .find(|v| !(v.re.is_finite() && v.im.is_finite()))
+        {
+            return Err(err(format!(
+                "values must be finite (found {} + {} i)",
+                v.re, v.im
+            )));
+        }
         let two_pi = 2.0 * std::f64::consts::PI;
         let (mut heading, mut values) = (heading, values);
         let nw = omega.len();
@@ -304,10 +313,14 @@ impl RaoTable {
         match br.heading {
             None => self.interp_omega(0, br.omega),
             Some((i0, i1, f)) => {
-                let (a, c) = (
-                    self.interp_omega(i0, br.omega),
-                    self.interp_omega(i1, br.omega),
-                );
+                let a = self.interp_omega(i0, br.omega);
+                // on heading i0 (weight 0, e.g. head seas): a + (c − a)·0 is
+                // a bit for bit (finite values) unless a part of a is −0
+                let neg_zero = |x: f64| x == 0.0 && x.is_sign_negative();
+                if f == 0.0 && !neg_zero(a.re) && !neg_zero(a.im) {
+                    return a;
+                }
+                let c = self.interp_omega(i1, br.omega);
                 a + (c - a).scale(f)
             }
         }
