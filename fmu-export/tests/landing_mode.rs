@@ -108,27 +108,40 @@ fn barge(hs: f64) -> PlatformMotionConfig {
     s
 }
 
-const UAV: [&str; 9] = [
-    "uav.x",
-    "uav.y",
-    "uav.z",
-    "uav.vx",
-    "uav.vy",
-    "uav.vz",
-    "uav.roll",
-    "uav.pitch",
-    "uav.yaw",
-];
-const NAV: [&str; 7] = [
-    "nav.x",
-    "nav.y",
-    "nav.z",
-    "nav.vx",
-    "nav.vy",
-    "nav.vz",
-    "nav.t_sample",
-];
-const PLATFORM: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
+/// Where an ElektRail input of the SSP's connections
+/// ([`elektrail_fmu::ssp::connections`]) comes from in this test: UavApproach's
+/// output of that name, or the platform's motion in-process (the
+/// PlatformMotion connections, `platform.<dof>`, `_rate`, `_acc`).
+enum Source {
+    Uav(&'static str),
+    Platform { what: usize, dof: usize },
+}
+
+fn elektrail_inputs() -> Vec<(&'static str, Source)> {
+    const DOFS: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
+    elektrail_fmu::ssp::connections()
+        .into_iter()
+        .filter(|c| c.2 == "ElektRail")
+        .map(|(from, out, _, input)| {
+            let src = match from {
+                "UavApproach" => Source::Uav(out),
+                "PlatformMotion" => {
+                    let name = out.strip_prefix("platform.").expect("platform.*");
+                    let (dof, what) = match name.split_once('_') {
+                        None => (name, 0),
+                        Some((d, "rate")) => (d, 1),
+                        Some((d, "acc")) => (d, 2),
+                        Some(_) => panic!("{out}"),
+                    };
+                    let dof = DOFS.iter().position(|d| *d == dof).expect("a DOF");
+                    Source::Platform { what, dof }
+                }
+                other => panic!("{other} -> ElektRail"),
+            };
+            (input, src)
+        })
+        .collect()
+}
 
 /// UavApproach + ElektRail (operation 3) at communication step `h`, the
 /// platform's motion in-process (module docs), until landing.result > 0.
@@ -155,28 +168,19 @@ fn run_coupled(inp: &LandingInputs, seed: u64, h: f64) -> Coupled {
 
     let n_max = (30.0 / h).round() as u64;
     let mut changes = Changes::new(h);
+    // the SSP's connections into ElektRail (UavApproach's outputs and the
+    // platform's motion, computed here in-process)
+    let inputs = elektrail_inputs();
     for k in 0..n_max {
         let t = k as f64 * h;
         // outputs at t -> inputs (Jacobi), then both step
-        for n in UAV {
-            let x = ua.get(n);
-            er.set(n, x);
-        }
-        let valid = ua.get("nav.valid");
-        er.set("nav.valid", valid);
-        for n in NAV {
-            let x = ua.get(n);
-            er.set(n, x);
-        }
-        let yaw = ua.get("nav.yaw");
-        er.set("nav.yaw", yaw);
-        let hw = ua.get("wind.headwind");
-        er.set("wind.headwind", hw);
         let m = motion.sample(inp.t_sea_start_s + t).motion;
-        for (i, d) in PLATFORM.iter().enumerate() {
-            er.set(&format!("platform.{d}"), m.disp[i]);
-            er.set(&format!("platform.{d}_rate"), m.vel[i]);
-            er.set(&format!("platform.{d}_acc"), m.acc[i]);
+        for (n, src) in &inputs {
+            let x = match *src {
+                Source::Uav(o) => ua.get(o),
+                Source::Platform { what, dof } => [m.disp, m.vel, m.acc][what][dof],
+            };
+            er.set(n, x);
         }
         for n in elektrail_fmu::ssp::ELEKTRAIL_TO_UAV {
             let x = er.get(n);

@@ -143,6 +143,14 @@ fn run(h: f64, edits: &[(&str, &str, Bound)]) -> Outcome {
         .into_iter()
         .map(|(a, o, b, i)| (idx(a, &comps), o, idx(b, &comps), i))
         .collect();
+    // the platform's accelerations the tolerance needs: the connected
+    // `platform.*_acc` outputs, in the SSD's (surge … yaw) order
+    let acc_names: Vec<&str> = connections()
+        .into_iter()
+        .filter(|c| c.0 == "PlatformMotion" && c.1.ends_with("_acc"))
+        .map(|c| c.1)
+        .collect();
+    assert_eq!(acc_names.len(), 6, "{acc_names:?}");
     let n = (30.0 / h).round() as u64;
     let mut t_end = 0.0;
     for k in 0..n {
@@ -156,8 +164,7 @@ fn run(h: f64, edits: &[(&str, &str, Bound)]) -> Outcome {
             set(&mut comps[b], i, x);
         }
         let row = SERIES.map(|n| get(&mut comps[ua], n));
-        let acc = ["surge", "sway", "heave", "roll", "pitch", "yaw"]
-            .map(|d| get(&mut comps[pm], &format!("platform.{d}_acc")));
+        let acc: [f64; 6] = std::array::from_fn(|i| get(&mut comps[pm], acc_names[i]));
         let valid = get(&mut comps[ua], "nav.valid") == 1.0;
         let (ff, we) = (
             get(&mut comps[er], "landing.fine_from"),
