@@ -282,7 +282,8 @@ fn atan_any(t: f64) -> f64 {
     k * atan_small(t)
 }
 
-/// atan2(y, x) (quadrant-correct; atan2(±0, +0) = ±0).
+/// atan2(y, x) (quadrant-correct; signed zeros as IEEE 754: atan2(±0, +0) = ±0,
+/// atan2(±0, −0) = ±π).
 #[inline]
 pub fn atan2(y: f64, x: f64) -> f64 {
     use std::f64::consts::{FRAC_PI_2, PI};
@@ -293,7 +294,14 @@ pub fn atan2(y: f64, x: f64) -> f64 {
         return f64::NAN;
     }
     if x == 0.0 {
-        return if y == 0.0 { y } else { FRAC_PI_2.copysign(y) };
+        // IEEE 754: atan2(±0, +0) = ±0, atan2(±0, −0) = ±π
+        return if y != 0.0 {
+            FRAC_PI_2.copysign(y)
+        } else if x.is_sign_negative() {
+            PI.copysign(y)
+        } else {
+            y
+        };
     }
     if x.is_infinite() && y.is_infinite() {
         let a = if x > 0.0 { 0.25 * PI } else { 0.75 * PI };
@@ -559,6 +567,10 @@ mod tests {
         for (y, x) in [
             (0.0, 0.0),
             (-0.0, 0.0),
+            (0.0, -0.0),
+            (-0.0, -0.0),
+            (1.0, -0.0),
+            (-1.0, -0.0),
             (1.0, 0.0),
             (-1.0, 0.0),
             (0.0, -1.0),
@@ -567,7 +579,12 @@ mod tests {
             (1.0, f64::NEG_INFINITY),
             (f64::INFINITY, f64::INFINITY),
         ] {
-            assert_eq!(atan2(y, x), f64::atan2(y, x), "atan2({y}, {x})");
+            // bits: the sign of a zero result counts
+            assert_eq!(
+                atan2(y, x).to_bits(),
+                f64::atan2(y, x).to_bits(),
+                "atan2({y}, {x})"
+            );
         }
         assert!(atan2(f64::NAN, 1.0).is_nan());
         assert!((tan(0.3) - 0.3f64.tan()).abs() < 4.0 * f64::EPSILON);
