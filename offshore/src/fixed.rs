@@ -30,7 +30,16 @@ thread_local! {
 }
 
 fn compute(p: &Parameters) -> Result<FixedGround, OffshoreError> {
-    let m = |e: elektrail_model::ModelError| OffshoreError::Model(e.to_string());
+    // a parameter set inside every field's range can still be a design whose
+    // fixed-ground phases fail (e.g. m_c = 1e4 kg: v_sync is not reached):
+    // say that it is the parameter set, and what needs it
+    let m = |e: elektrail_model::ModelError| {
+        OffshoreError::Model(format!(
+            "params: the fixed-ground system of these parameters does not work ({e}); \
+             the offshore landing and take-off size x_br_i, the capture zone and the rail \
+             length from it: check the design with `elektrail run` / `elektrail paper` first"
+        ))
+    };
     let x_br_i = default_x_br_i(p).map_err(m)?;
     let cfg = run_config(p, x_br_i, p.v_sync, Tolerances::default());
     let plan = plan_stroke(&cfg, 0.0).map_err(m)?;
@@ -57,4 +66,27 @@ pub fn fixed_ground(p: &Parameters) -> Result<FixedGround, OffshoreError> {
         c.push((p.clone(), f));
     });
     Ok(f)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Review 7 F7: a design inside every field's range whose fixed-ground
+    /// phases fail is an error that names the parameter set, not only the
+    /// model's phase.
+    #[test]
+    fn an_infeasible_design_is_named_as_the_parameter_set() {
+        let p = Parameters {
+            m_c: 1e4,
+            ..Parameters::default()
+        };
+        p.validate().expect("m_c = 1e4 kg is inside its range");
+        let e = fixed_ground(&p).unwrap_err().to_string();
+        assert!(
+            e.contains("params: the fixed-ground system of these parameters does not work"),
+            "{e}"
+        );
+        assert!(fixed_ground(&Parameters::default()).is_ok());
+    }
 }
