@@ -174,15 +174,8 @@ fn coupling_spec(spec: &str) -> elektrail_offshore::Coupling {
         let v: f64 = v
             .parse()
             .unwrap_or_else(|_| panic!("coupling spec {kv}: not a number"));
-        match k {
-            "rtol" => c.rtol = v,
-            "deck_node_s" => c.deck_node_s = v,
-            "dt_s" => c.dt_s = v,
-            "dt_window_s" => c.dt_window_s = v,
-            "dt_rail_s" => c.dt_rail_s = v,
-            "dt_approach_s" => c.dt_approach_s = v,
-            _ => panic!("coupling spec: unknown field {k}"),
-        }
+        c.set_field(k, v)
+            .unwrap_or_else(|e| panic!("coupling spec: {e}"));
     }
     c
 }

@@ -55,16 +55,9 @@ fn main() {
     {
         let (k, v) = kv.split_once('=').expect("COUPLING: field=value,…");
         let v: f64 = v.parse().expect("COUPLING: a number");
-        let c = &mut inp.coupling;
-        match k {
-            "dt_approach_s" => c.dt_approach_s = v,
-            "dt_s" => c.dt_s = v,
-            "dt_window_s" => c.dt_window_s = v,
-            "dt_rail_s" => c.dt_rail_s = v,
-            "rtol" => c.rtol = v,
-            "deck_node_s" => c.deck_node_s = v,
-            other => panic!("COUPLING: unknown field {other}"),
-        }
+        inp.coupling
+            .set_field(k, v)
+            .unwrap_or_else(|e| panic!("COUPLING: {e}"));
     }
     for s in 0..n {
         let r = land(&inp, s).unwrap();

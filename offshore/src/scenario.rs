@@ -135,6 +135,24 @@ impl Default for StepSchedule {
 }
 
 impl Coupling {
+    /// Set one step/tolerance field by its name (`dt_approach_s`, `dt_s`,
+    /// `dt_window_s`, `dt_rail_s`, `rtol`, `deck_node_s`), as the evidence
+    /// tools' `COUPLING` specs (`field=value,…`) name them; not validated
+    /// here ([`Self::validate`] is). Err names an unknown field.
+    pub fn set_field(&mut self, name: &str, value: f64) -> Result<(), String> {
+        let f = match name {
+            "dt_approach_s" => &mut self.dt_approach_s,
+            "dt_s" => &mut self.dt_s,
+            "dt_window_s" => &mut self.dt_window_s,
+            "dt_rail_s" => &mut self.dt_rail_s,
+            "rtol" => &mut self.rtol,
+            "deck_node_s" => &mut self.deck_node_s,
+            other => return Err(format!("unknown coupling field {other}")),
+        };
+        *f = value;
+        Ok(())
+    }
+
     /// A fine reference: 2 ms / 0.5 ms / 2 ms steps, rtol 1e-10, deck at full rate.
     pub fn reference() -> Self {
         Self {
@@ -265,6 +283,45 @@ pub struct StepPart {
     pub span_s: f64,
 }
 
+/// Two steps that share `t_max` = `t` [s] in disjoint spans, counted for the
+/// most steps either way: when the `finer` step (name, dt [s], longest span
+/// [s]) is finer than the `other` (name, dt [s]), it takes its longest span
+/// (within `t`) and the other the rest; else the other all of `t`, named
+/// `other_alone`. ([`Coupling::landing_steps`]: the rail after the window
+/// and the approach; [`Coupling::launch_steps`]: the flight and the roll.)
+fn shared_span(
+    finer: (&'static str, f64, f64),
+    other: (&'static str, f64),
+    other_alone: &'static str,
+    t: f64,
+) -> Vec<StepPart> {
+    let (f_step, f_dt, f_span) = finer;
+    let (o_step, o_dt) = other;
+    let mut parts = Vec::with_capacity(4);
+    if f_dt < o_dt {
+        let span_s = f_span.min(t);
+        parts.push(StepPart {
+            step: f_step,
+            dt_s: f_dt,
+            span_s,
+        });
+        if t > span_s {
+            parts.push(StepPart {
+                step: o_step,
+                dt_s: o_dt,
+                span_s: t - span_s,
+            });
+        }
+    } else {
+        parts.push(StepPart {
+            step: other_alone,
+            dt_s: o_dt,
+            span_s: t,
+        });
+    }
+    parts
+}
+
 impl StepPart {
     /// Steps of this kind [-].
     pub fn steps(&self) -> f64 {
@@ -385,28 +442,12 @@ impl Coupling {
     pub fn landing_steps(&self, t_sync_s: f64) -> StepBound {
         let (approach, rail) = (self.dt_approach_s, self.dt_rail_s);
         let t = self.t_max_s;
-        let mut parts = Vec::with_capacity(4);
-        if rail < approach {
-            let rail_span = STOP_SPAN_S.min(t);
-            parts.push(StepPart {
-                step: "dt_rail_s (after the window)",
-                dt_s: rail,
-                span_s: rail_span,
-            });
-            if t > rail_span {
-                parts.push(StepPart {
-                    step: "dt_approach_s",
-                    dt_s: approach,
-                    span_s: t - rail_span,
-                });
-            }
-        } else {
-            parts.push(StepPart {
-                step: "dt_approach_s (≤ dt_rail_s)",
-                dt_s: approach,
-                span_s: t,
-            });
-        }
+        let mut parts = shared_span(
+            ("dt_rail_s (after the window)", rail, STOP_SPAN_S),
+            ("dt_approach_s", approach),
+            "dt_approach_s (≤ dt_rail_s)",
+            t,
+        );
         parts.push(StepPart {
             step: "dt_s",
             dt_s: self.dt_s,
@@ -457,29 +498,12 @@ impl Coupling {
     /// `dt_s` was the finer.)
     pub fn launch_steps(&self, climb_s: f64) -> StepBound {
         let (roll, flight) = (self.launch_rail_step(), self.dt_s);
-        let t = self.t_max_s;
-        let mut parts = Vec::with_capacity(2);
-        if flight < roll {
-            let flight_span = climb_s.max(STOP_SPAN_S).min(t);
-            parts.push(StepPart {
-                step: "dt_s (from the lift-off)",
-                dt_s: flight,
-                span_s: flight_span,
-            });
-            if t > flight_span {
-                parts.push(StepPart {
-                    step: "max(dt_window_s, min(dt_rail_s, 0.01 s)) (the roll)",
-                    dt_s: roll,
-                    span_s: t - flight_span,
-                });
-            }
-        } else {
-            parts.push(StepPart {
-                step: "max(dt_window_s, min(dt_rail_s, 0.01 s)) (≤ dt_s)",
-                dt_s: roll,
-                span_s: t,
-            });
-        }
+        let parts = shared_span(
+            ("dt_s (from the lift-off)", flight, climb_s.max(STOP_SPAN_S)),
+            ("max(dt_window_s, min(dt_rail_s, 0.01 s)) (the roll)", roll),
+            "max(dt_window_s, min(dt_rail_s, 0.01 s)) (≤ dt_s)",
+            self.t_max_s,
+        );
         StepBound {
             parts,
             cap: self.smallest_step_bound(),
@@ -865,6 +889,33 @@ impl Seeds {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn coupling_fields_are_set_by_name_and_unknown_names_refused() {
+        let mut c = Coupling::default();
+        for (k, v) in [
+            ("dt_approach_s", 0.08),
+            ("dt_s", 0.01),
+            ("dt_window_s", 0.002),
+            ("dt_rail_s", 0.03),
+            ("rtol", 1e-6),
+            ("deck_node_s", 0.0),
+        ] {
+            c.set_field(k, v).unwrap();
+        }
+        assert_eq!(
+            (
+                c.dt_approach_s,
+                c.dt_s,
+                c.dt_window_s,
+                c.dt_rail_s,
+                c.rtol,
+                c.deck_node_s
+            ),
+            (0.08, 0.01, 0.002, 0.03, 1e-6, 0.0)
+        );
+        assert!(c.set_field("t_max", 1.0).unwrap_err().contains("t_max"));
+    }
 
     /// The landing's step rule: approach until planned, the planned step,
     /// the window step from `fine_from` (shortened to end at the window's
