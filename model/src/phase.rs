@@ -82,7 +82,7 @@ pub enum ModelError {
     Param(#[from] ParamError),
     #[error(transparent)]
     Ode(#[from] OdeError),
-    #[error("{phase}: the target speed {v_target} m/s is not reached: {ended} at {v} m/s (time limit {t_max} s)")]
+    #[error("{phase}: the target speed {} m/s is not reached: {ended} at {} m/s (time limit {} s)", crate::number::Shown(*.v_target), crate::number::Shown(*.v), crate::number::Shown(*.t_max))]
     TargetUnreachable {
         phase: &'static str,
         v_target: f64,
@@ -91,14 +91,14 @@ pub enum ModelError {
         /// What ended the segment instead (from [`unreached`]).
         ended: &'static str,
     },
-    #[error("run cannot progress at t = {t} s (t_end = {t_end} s, phase {phase}): more than {segments} segments in one advance call")]
+    #[error("run cannot progress at t = {} s (t_end = {} s, phase {phase}): more than {segments} segments in one advance call", crate::number::Shown(*.t), crate::number::Shown(*.t_end))]
     NoProgress {
         t: f64,
         t_end: f64,
         segments: usize,
         phase: i32,
     },
-    #[error("{phase}: cord elongation reached e_max = {e_max} at x_bl = {x_bl} m before the carriage stopped; the eq. 2 polynomials are not valid beyond it")]
+    #[error("{phase}: cord elongation reached e_max = {} at x_bl = {} m before the carriage stopped; the eq. 2 polynomials are not valid beyond it", crate::number::Shown(*.e_max), crate::number::Shown(*.x_bl))]
     CordLimit {
         phase: &'static str,
         e_max: f64,
@@ -461,4 +461,56 @@ fn follow_free_trolley(
         initial_accel_m_s2: a0,
         group_accel_at_release_m_s2: a_group,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The phase errors show their numbers through [`crate::number::Shown`]
+    /// (`{}` wrote 1e-300 as a 302-character decimal and 1e300 as 301 digits).
+    #[test]
+    fn phase_errors_show_tiny_and_huge_numbers_in_exponent_form() {
+        let (a, b) = (1e-300, 1e300);
+        for (e, want) in [
+            (
+                ModelError::TargetUnreachable {
+                    phase: "landing acceleration",
+                    v_target: a,
+                    t_max: b,
+                    v: -a,
+                    ended: unreached(Event::Rest),
+                },
+                ["speed 1e-300 m/s", "at -1e-300 m/s", "limit 1e300 s"],
+            ),
+            (
+                ModelError::NoProgress {
+                    t: a,
+                    t_end: b,
+                    segments: 64,
+                    phase: 3,
+                },
+                ["t = 1e-300 s", "t_end = 1e300 s", "more than 64 segments"],
+            ),
+            (
+                ModelError::CordLimit {
+                    phase: "landing deceleration",
+                    e_max: a,
+                    x_bl: b,
+                },
+                [
+                    "e_max = 1e-300 at",
+                    "x_bl = 1e300 m",
+                    "landing deceleration",
+                ],
+            ),
+        ] {
+            let s = e.to_string();
+            for w in want {
+                assert!(s.contains(w), "{w:?} in {s}");
+            }
+            assert!(!s.contains("00000000"), "{s}");
+            assert!(s.len() < 200, "{s}");
+        }
+    }
 }

@@ -72,7 +72,7 @@ pub const MAX_SEGMENTS_PER_ADVANCE: usize = 64;
 pub enum Failure {
     /// The carriage came to rest (or was held by friction) before it reached
     /// the deceleration trolley at x_br,i.
-    #[error("carriage came to rest at t = {t} s, x = {x} m in phase {phase:?}, before the deceleration trolley at x_br_i = {x_br_i} m: the drive cannot overcome drag, friction and slope")]
+    #[error("carriage came to rest at t = {} s, x = {} m in phase {phase:?}, before the deceleration trolley at x_br_i = {} m: the drive cannot overcome drag, friction and slope", crate::number::Shown(*.t), crate::number::Shown(*.x), crate::number::Shown(*.x_br_i))]
     RestBeforeDeceleration {
         t: f64,
         x: f64,
@@ -80,7 +80,7 @@ pub enum Failure {
         phase: RunPhase,
     },
     /// The cord elongation reached e_max, beyond the validity of eq. 2.
-    #[error("cord elongation reached e_max = {e_max} at t = {t} s, x = {x} m in phase {phase:?}: the eq. 2 polynomials are not valid beyond it")]
+    #[error("cord elongation reached e_max = {} at t = {} s, x = {} m in phase {phase:?}: the eq. 2 polynomials are not valid beyond it", crate::number::Shown(*.e_max), crate::number::Shown(*.t), crate::number::Shown(*.x))]
     CordLimit {
         t: f64,
         x: f64,
@@ -553,6 +553,40 @@ impl Run {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The run failures show their numbers through [`crate::number::Shown`]
+    /// (`{}` wrote 1e-300 as a 302-character decimal and 1e300 as 301 digits).
+    #[test]
+    fn failures_show_tiny_and_huge_numbers_in_exponent_form() {
+        let (a, b) = (1e-300, 1e300);
+        for (e, want) in [
+            (
+                Failure::RestBeforeDeceleration {
+                    t: a,
+                    x: -b,
+                    x_br_i: b,
+                    phase: RunPhase::MotorAcceleration,
+                },
+                ["t = 1e-300 s", "x = -1e300 m", "x_br_i = 1e300 m"],
+            ),
+            (
+                Failure::CordLimit {
+                    t: b,
+                    x: a,
+                    e_max: a,
+                    phase: RunPhase::BllsAcceleration,
+                },
+                ["e_max = 1e-300 at", "t = 1e300 s", "x = 1e-300 m"],
+            ),
+        ] {
+            let s = e.to_string();
+            for w in want {
+                assert!(s.contains(w), "{w:?} in {s}");
+            }
+            assert!(!s.contains("00000000"), "{s}");
+            assert!(s.len() < 250, "{s}");
+        }
+    }
 
     fn full(op: Operation, dt: f64) -> (Run, Vec<(f64, Outputs)>) {
         let cfg = RunConfig::new(Parameters::default(), op).unwrap();
