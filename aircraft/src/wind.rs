@@ -180,6 +180,20 @@ fn floor_pos(x: f64) -> f64 {
     }
 }
 
+/// Grid index `x` (integral, 0 ≤ x < 2^52) as `usize`: through `i64`,
+/// one conversion instruction on x86-64 where `as usize` takes several
+/// (the same value in this range).
+#[inline]
+fn grid_k(x: f64) -> usize {
+    x as i64 as usize
+}
+
+/// Grid index `k` (< 2^52) as `f64` (through `i64`, as [`grid_k`]).
+#[inline]
+fn grid_f(k: usize) -> f64 {
+    k as i64 as f64
+}
+
 /// The wind field of one run: seeded turbulence on its own time grid
 /// ([`TURBULENCE_GRID_S`]) and the settings.
 #[derive(Clone, Debug)]
@@ -280,7 +294,7 @@ impl Wind {
             let x = t1 * GRID_RATE - GRID_EPS;
             let k_need = {
                 let f = floor_pos(x.max(0.0));
-                (if f < x { f + 1.0 } else { f }) as usize
+                grid_k(if f < x { f + 1.0 } else { f })
             };
             let k_last = self.k0 + self.samples.len() - 1;
             if k_need > k_last {
@@ -297,7 +311,7 @@ impl Wind {
                 // keep the samples from KEEP_STEPS before this advance's
                 // start (dropped in blocks: amortised, no ring indexing)
                 let keep =
-                    (floor_pos((self.t * GRID_RATE).max(0.0)) as usize).saturating_sub(KEEP_STEPS);
+                    grid_k(floor_pos((self.t * GRID_RATE).max(0.0))).saturating_sub(KEEP_STEPS);
                 if keep >= self.k0 + 2 * KEEP_STEPS {
                     let n = (keep - self.k0).min(self.samples.len() - 2);
                     self.samples.drain(..n);
@@ -328,12 +342,12 @@ impl Wind {
     #[inline]
     fn at_grid(&self, x: f64) -> Vector3<f64> {
         let n = self.samples.len();
-        let first = self.k0 as f64;
+        let first = grid_f(self.k0);
         if x <= first + GRID_EPS {
             return self.samples[0];
         }
         let f = floor_pos(x);
-        let i = (f as usize) - self.k0;
+        let i = grid_k(f) - self.k0;
         let r = x - f;
         if i + 1 >= n {
             return self.samples[n - 1];
@@ -383,7 +397,7 @@ impl Wind {
         // held before the first and after the last kept sample (so the
         // loop below runs over the kept samples only, whatever the span)
         let n = self.samples.len();
-        let (first, last) = (self.k0 as f64, (self.k0 + n - 1) as f64);
+        let (first, last) = (grid_f(self.k0), grid_f(self.k0 + n - 1));
         let mut acc = Vector3::zeros();
         let mut a = x0;
         if a < first {

@@ -48,6 +48,15 @@ fn pow2i(k: i64) -> f64 {
 
 /// Portable e^x.
 pub fn exp(x: f64) -> f64 {
+    if x.abs() < EXP_SERIES_ONLY {
+        return exp_series(x);
+    }
+    exp_reduced(x)
+}
+
+/// e^x by the reduction x = k ln2 + r (every x; [`exp`] skips it where
+/// k = 0).
+fn exp_reduced(x: f64) -> f64 {
     if x.is_nan() {
         return x;
     }
@@ -60,7 +69,26 @@ pub fn exp(x: f64) -> f64 {
     // x = k ln2 + r, |r| <= ln2/2
     let k = round(x * INV_LN2);
     let r = (x - k * LN2_HI) - k * LN2_LO;
-    // Taylor series of e^r to r^14 (truncation < 1e-17 for |r| <= 0.35).
+    let p = exp_series(r);
+    let k = k as i64;
+    if k < -1021 {
+        // subnormal result: scale in two steps
+        p * pow2i(k + 600) * pow2i(-600)
+    } else if k > 1023 {
+        p * pow2i(k - 1) * 2.0
+    } else {
+        p * pow2i(k)
+    }
+}
+
+/// Largest |x| for which [`exp`] takes its series directly: below it
+/// x·log2(e) rounds to k = 0, so the reduction gives r = x exactly and the
+/// scale is 2^0 = 1 (the same bits as the general path; 0.34 < ln2/2).
+const EXP_SERIES_ONLY: f64 = 0.34;
+
+/// e^r by its Taylor series to r^14 (truncation < 1e-17 for |r| <= 0.35).
+#[inline(always)]
+fn exp_series(r: f64) -> f64 {
     let mut p = 1.0 / 87_178_291_200.0; // 1/14!
     let inv_fact = [
         1.0 / 6_227_020_800.0,
@@ -81,15 +109,7 @@ pub fn exp(x: f64) -> f64 {
     for c in inv_fact {
         p = p * r + c;
     }
-    let k = k as i64;
-    if k < -1021 {
-        // subnormal result: scale in two steps
-        p * pow2i(k + 600) * pow2i(-600)
-    } else if k > 1023 {
-        p * pow2i(k - 1) * 2.0
-    } else {
-        p * pow2i(k)
-    }
+    p
 }
 
 /// Portable natural logarithm; `ln(0) = -inf`, negative or NaN gives NaN.
@@ -186,8 +206,24 @@ fn cos_poly(r: f64) -> f64 {
 /// as inputs (the sea's mean direction) are bounded by it.
 pub const SIN_COS_MAX_ARG: f64 = 1.0e6;
 
+/// Largest |x| for which [`sin_cos`] takes its series directly: below it
+/// x·2/π rounds to k = 0, so the reduction gives r = x exactly and the
+/// quadrant is 0 (the same bits as the general path; 0.78 < π/4).
+const SIN_COS_SERIES_ONLY: f64 = 0.78;
+
 /// Portable `(sin x, cos x)`.
 pub fn sin_cos(x: f64) -> (f64, f64) {
+    if x.abs() < SIN_COS_SERIES_ONLY {
+        // r = x + 0: the reduction's x − (±0)·π/2 (−0 becomes +0 there too)
+        let r = x + 0.0;
+        return (sin_poly(r), cos_poly(r));
+    }
+    sin_cos_reduced(x)
+}
+
+/// (sin x, cos x) by the reduction by π/2 (every x; [`sin_cos`] skips it
+/// where k = 0).
+fn sin_cos_reduced(x: f64) -> (f64, f64) {
     if !x.is_finite() {
         return (f64::NAN, f64::NAN);
     }
@@ -249,6 +285,41 @@ mod tests {
             a.abs()
         } else {
             ((a - b) / b).abs()
+        }
+    }
+
+    /// The direct series where the reduction has k = 0 are the reduced
+    /// path's bits (random arguments, the thresholds' neighbours, ±0).
+    #[test]
+    fn series_only_paths_are_the_reduced_bits() {
+        let mut state = 0x853c_49e6_748f_ea9bu64;
+        let mut args = vec![
+            0.0,
+            -0.0,
+            1e-300,
+            -5e-324,
+            EXP_SERIES_ONLY,
+            SIN_COS_SERIES_ONLY,
+        ];
+        for t in [EXP_SERIES_ONLY, SIN_COS_SERIES_ONLY] {
+            args.extend([t.next_down(), -t.next_down(), -t]);
+        }
+        for _ in 0..2_000_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+            args.push(1.6 * u - 0.8);
+            args.push((u * 60.0 - 58.0).exp2().copysign(u - 0.5));
+        }
+        for x in args {
+            assert_eq!(exp(x).to_bits(), exp_reduced(x).to_bits(), "exp({x:e})");
+            let (a, b) = (sin_cos(x), sin_cos_reduced(x));
+            assert_eq!(
+                (a.0.to_bits(), a.1.to_bits()),
+                (b.0.to_bits(), b.1.to_bits()),
+                "sin_cos({x:e})"
+            );
         }
     }
 
