@@ -32,13 +32,14 @@ type Y = SVector<f64, 13>;
 
 /// The air velocity, wind axes, forces, (sin α, cos α) and (sin φ, cos φ)
 /// of a refresh.
-type LastAir = (
-    Vector3<f64>,
-    Option<WindAxes>,
-    AeroForces,
-    (f64, f64),
-    (f64, f64),
-);
+#[derive(Clone, Copy, Debug)]
+struct LastAir {
+    wind: Vector3<f64>,
+    axes: Option<WindAxes>,
+    aero: AeroForces,
+    sc: (f64, f64),
+    bank_sc: (f64, f64),
+}
 
 /// An AP3-like aircraft under its autopilot.
 #[derive(Clone, Debug)]
@@ -53,8 +54,9 @@ pub struct Aircraft {
     energy0: f64,
     /// The air velocity, wind axes, forces, (sin α, cos α) and (sin φ, cos φ)
     /// of the last [`Self::refresh_derived`] (a speed cache: the next step in
-    /// the same air reuses them bit for bit, in other air the bank's).
-    last_air: Option<LastAir>,
+    /// the same air reuses them bit for bit, in other air the bank's; set
+    /// at construction).
+    last_air: LastAir,
     /// Constants of the right-hand side (from `params`, which never change).
     rates: Rates,
 }
@@ -200,9 +202,16 @@ impl Aircraft {
                 ..init
             },
             rates: Rates::new(&params),
+            // placeholder, set by the refresh below before any use
+            last_air: LastAir {
+                wind: Vector3::repeat(f64::NAN),
+                axes: None,
+                aero: AeroForces::zero(init.alpha, init.bank),
+                sc: (0.0, 1.0),
+                bank_sc: (0.0, 1.0),
+            },
             params,
             autopilot,
-            last_air: None,
         };
         a.energy0 = a.energy();
         a.refresh_derived(wind);
@@ -255,33 +264,33 @@ impl Aircraft {
     /// as computing them anew.
     fn aero_axes(&self, wind: &Vector3<f64>) -> (AeroForces, Option<WindAxes>, (f64, f64)) {
         let bank = self.state.bank;
-        let mut bank_sc = None;
-        if let Some((w, axes, a, sc, bsc)) = &self.last_air {
-            if w.iter()
-                .zip(wind.iter())
-                .all(|(a, b)| a.to_bits() == b.to_bits())
-            {
-                return match axes {
-                    Some(ax) => {
-                        let g = a.frame.gamma_air;
-                        let alpha = self.theta - g;
-                        if alpha == a.frame.alpha {
-                            (*a, Some(*ax), *sc)
-                        } else {
-                            let (f, sc) = AirFrame::from_axes_bank_sc(ax, g, alpha, bank, *bsc);
-                            (AeroForces::new(&self.params, f), Some(*ax), sc)
-                        }
+        let la = &self.last_air;
+        if la
+            .wind
+            .iter()
+            .zip(wind.iter())
+            .all(|(a, b)| a.to_bits() == b.to_bits())
+        {
+            let a = &la.aero;
+            return match &la.axes {
+                Some(ax) => {
+                    let g = a.frame.gamma_air;
+                    let alpha = self.theta - g;
+                    if alpha == a.frame.alpha {
+                        (*a, Some(*ax), la.sc)
+                    } else {
+                        let (f, sc) = AirFrame::from_axes_bank_sc(ax, g, alpha, bank, la.bank_sc);
+                        (AeroForces::new(&self.params, f), Some(*ax), sc)
                     }
-                    None => self.aero_zero(),
-                };
-            }
-            // the bank is the refresh's (a step changes it only there)
-            bank_sc = Some(*bsc);
+                }
+                None => self.aero_zero(),
+            };
         }
+        // the bank is the refresh's (a step changes it only there)
+        let bsc = la.bank_sc;
         match WindAxes::new(&(self.state.vel - wind)) {
             Some(ax) => {
                 let g = ax.gamma_air();
-                let bsc = bank_sc.unwrap_or_else(|| fmath::sin_cos(bank));
                 let (f, sc) = AirFrame::from_axes_bank_sc(&ax, g, self.theta - g, bank, bsc);
                 (AeroForces::new(&self.params, f), Some(ax), sc)
             }
@@ -440,7 +449,13 @@ impl Aircraft {
                 (a, sc, a.frame.euler_sc(sc))
             }
         };
-        self.last_air = Some((*wind, axes, a, sc, bank_sc));
+        self.last_air = LastAir {
+            wind: *wind,
+            axes,
+            aero: a,
+            sc,
+            bank_sc,
+        };
         let s = &mut self.state;
         let f = a.frame;
         self.theta = f.alpha + f.gamma_air;

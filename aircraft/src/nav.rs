@@ -185,8 +185,10 @@ impl NavSensor {
                 }
                 // Only the last `capacity` samples of a long gap can matter.
                 let n = floor((t - self.next_sample) / dt_s);
-                if n > self.capacity as f64 {
-                    self.next_sample += (n - self.capacity as f64) * dt_s;
+                // (capacity ≤ 2002: through i64, one conversion instruction)
+                let cap = self.capacity as i64 as f64;
+                if n > cap {
+                    self.next_sample += (n - cap) * dt_s;
                 }
                 // the yaw change along the shorter arc, when a sample needs it
                 let dyaw = if self.next_sample <= t {
