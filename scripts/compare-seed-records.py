@@ -43,6 +43,9 @@ for k in keys:
 flips = [r["seed"] for r, s in zip(a, b) if r["success"] != s["success"] or r["first_failed"] != s["first_failed"]]
 print(f"per-seed decision flips (result or first_failed): {len(flips)} {flips[:20]}")
 qs = ["dx_m", "dy_m", "dvx_m_s", "sink_rate_m_s", "dz_m", "dyaw_rad", "dpitch_rad", "droll_rad", "stop_x_m"]
+if "dx_m" not in a[0]:
+    # take-off records (seed_records launch_*): their own quantities
+    qs = [k for k in a[0] if k not in ("seed", "success", "first_failed", "captured", "capture_time_s", "margins")]
 same = [(r, s) for r, s in zip(a, b) if r["capture_time_s"] == s["capture_time_s"]]
 moved = n - len(same)
 mx = {}

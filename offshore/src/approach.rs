@@ -55,8 +55,9 @@ pub fn start(
 /// height at `t`; `elektrail_aircraft::TURBULENCE_GRID_S`), the air velocity
 /// at the aircraft's position at `t` with the turbulence's mean over the step
 /// and the external force `f_ext` (the tether) are held over the step.
-/// Returns nothing; the caller pushes the new true state
-/// to the navigation sensor when the aircraft is the one measured. An
+/// Returns the air velocity held over the step [m/s] (frame A); the caller
+/// pushes the new true state to the navigation sensor when the aircraft is
+/// the one measured. An
 /// aircraft state the model refuses (non-finite, outside its envelope) is
 /// [`OffshoreError::Refused`], as in the take-off's climb-out.
 pub fn advance_aircraft(
@@ -65,7 +66,7 @@ pub fn advance_aircraft(
     t: f64,
     h: f64,
     f_ext: &Vector3<f64>,
-) -> Result<(), OffshoreError> {
+) -> Result<Vector3<f64>, OffshoreError> {
     let s = a.state();
     let pos = s.pos;
     let t1 = t + h;
@@ -74,5 +75,6 @@ pub fn advance_aircraft(
     wind.advance_to(t1.max(wind.time()), s.airspeed, s.pos.z)
         .map_err(OffshoreError::Refused)?;
     let w = wind.velocity_over(t, t1, &pos);
-    a.step(h, &w, f_ext).map_err(OffshoreError::Refused)
+    a.step(h, &w, f_ext).map_err(OffshoreError::Refused)?;
+    Ok(w)
 }

@@ -180,7 +180,7 @@ pub struct LaunchRecord {
 
 /// One take-off.
 pub fn launch(inputs: &LaunchInputs, seed: u64) -> Result<LaunchRecord, OffshoreError> {
-    simulate(inputs, seed, false).map(|(r, _)| r)
+    simulate(inputs, seed, false, None).map(|(r, _)| r)
 }
 
 /// One take-off with its time series (the same computation as [`launch`]).
@@ -188,13 +188,25 @@ pub fn launch_with_trace(
     inputs: &LaunchInputs,
     seed: u64,
 ) -> Result<(LaunchRecord, Vec<TraceRow>), OffshoreError> {
-    simulate(inputs, seed, true)
+    simulate(inputs, seed, true, None)
+}
+
+/// What a take-off's wind did, for the tests: after each step its end time
+/// and the wind's clock ([`Wind::time`]), each climb-out step's span, the
+/// aircraft's position at its start and the air it held, and the wind at
+/// the end.
+#[derive(Default)]
+struct AirLog {
+    clock: Vec<(f64, f64)>,
+    climb: Vec<(f64, f64, Vector3<f64>, Vector3<f64>)>,
+    wind: Option<Wind>,
 }
 
 fn simulate(
     inp: &LaunchInputs,
     seed: u64,
     want_trace: bool,
+    mut air_log: Option<&mut AirLog>,
 ) -> Result<(LaunchRecord, Vec<TraceRow>), OffshoreError> {
     inp.validate()?;
     let seeds = Seeds::split(seed);
@@ -277,11 +289,20 @@ fn simulate(
             return Err(crate::scenario::too_many_steps(steps, t, h));
         }
         let t1 = t + h;
-        // carriage (inputs at the step's midpoint)
+        // the air through which the aircraft on the carriage moves at the
+        // step's midpoint [m/s] and its height [m] (frame A), for the roll's
+        // turbulence samples
+        let mut on_carriage = (0.0, 0.0);
+        // carriage (inputs at the step's midpoint; the air as the landing's
+        // carriage reads it: the wind on the take-off's clock, advanced to t)
         if !run.is_finished() {
             let tm = t + 0.5 * h;
             let (_, dm) = plat.at(tm, run.y[0] + 0.5 * h * run.y[1], run.y[1]);
             let w = wind.velocity_at(tm, &Vector3::new(dm.pos[0], dm.pos[1], dm.pos[2]));
+            on_carriage = (
+                (Vector3::new(dm.vel[0], dm.vel[1], dm.vel[2]) - w).norm(),
+                dm.pos[2],
+            );
             let inputs = Inputs {
                 env: Environment {
                     pitch: dm.rail.pitch_rad,
@@ -347,15 +368,15 @@ fn simulate(
                 ac = Some(a);
             }
         }
-        // aircraft climb-out
+        // aircraft climb-out: the landing's step of a free aircraft (the wind
+        // advanced to t1 on the take-off's clock, the turbulence's mean over
+        // the step held; crate::approach)
         if let Some(a) = ac.as_mut() {
-            let s = a.state();
-            let pos = s.pos;
-            wind.advance(h, s.airspeed, s.pos.z)
-                .map_err(OffshoreError::Refused)?;
-            let w = wind.velocity_at(t, &pos);
-            a.step(h, &w, &Vector3::zeros())
-                .map_err(OffshoreError::Refused)?;
+            let pos = a.state().pos;
+            let w = crate::approach::advance_aircraft(a, &mut wind, t, h, &Vector3::zeros())?;
+            if let Some(log) = air_log.as_deref_mut() {
+                log.climb.push((t, t1, pos, w));
+            }
             let s = a.state();
             // deck end point, rail level
             let m = plat.sampler.rigid(t1);
@@ -380,6 +401,14 @@ fn simulate(
                     t_clear_sea = Some(t1);
                 }
             }
+        } else {
+            // the roll: the wind on the same clock, its samples drawn at the
+            // airspeed of the aircraft on the carriage
+            wind.advance_to(t1, on_carriage.0, on_carriage.1)
+                .map_err(OffshoreError::Refused)?;
+        }
+        if let Some(log) = air_log.as_deref_mut() {
+            log.clock.push((t1, wind.time()));
         }
         t = t1;
         if want_trace {
@@ -472,6 +501,9 @@ fn simulate(
     if out_of_time {
         fails.push((t, crate::criteria::Criterion::TimeLimit.key()));
     }
+    if let Some(log) = air_log {
+        log.wind = Some(wind);
+    }
     fails.sort_by(|a, b| a.0.total_cmp(&b.0));
     let first_failed = fails.first().map(|f| f.1.to_string());
     let record = LaunchRecord {
@@ -502,4 +534,89 @@ fn simulate(
         inputs: inp.clone(),
     };
     Ok((record, trace))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use elektrail_aircraft::DrydenConfig;
+    use wave_motion::{PlatformMotionConfig, PlatformPreset};
+
+    /// A turbulent take-off from a semi-submersible's pitching deck (Hs 2 m,
+    /// W20 8 m/s headwind, Dryden; the case of offshore/tests/launch.rs).
+    fn windy(dt_s: f64) -> LaunchInputs {
+        let mut s = PlatformMotionConfig::preset(2.0, 8.0, PlatformPreset::SemiSub, 0).unwrap();
+        s.rail.x_m = 0.0;
+        s.rail.z_m = 5.0;
+        let mut i = LaunchInputs {
+            sea: Some(s),
+            wind: elektrail_aircraft::WindConfig {
+                turbulence: Some(DrydenConfig::default()),
+                ..elektrail_aircraft::WindConfig::steady(8.0, 0.0)
+            },
+            climb_s: 1.0,
+            ..LaunchInputs::default()
+        };
+        i.params.a_max_uav = 5.2 * 9.81;
+        i.x_br_i = Some(elektrail_model::run::default_x_br_i(&i.params).unwrap() + 2.0);
+        i.rail_length_m = Some(30.0);
+        i.coupling.dt_s = dt_s;
+        i
+    }
+
+    /// Review 7 F3: the take-off's turbulence is read on the take-off's
+    /// clock. The wind is advanced with every step (roll and climb-out) to
+    /// the step's end, and each climb-out step holds the turbulence's mean
+    /// over that step of the take-off's time, as the landing's aircraft
+    /// does — so at dt_s 5 ms the air changes from step to step instead of
+    /// holding one 20 ms grid sample (the former climb-out advanced the wind
+    /// from its own t = 0 at lift-off and read the newest sample).
+    #[test]
+    fn the_climb_out_reads_the_turbulence_on_the_take_offs_clock() {
+        for dt_s in [0.02, 0.005] {
+            let mut log = AirLog::default();
+            let (r, trace) = simulate(&windy(dt_s), 3, true, Some(&mut log)).unwrap();
+            assert!(r.release_time_s.is_some(), "lift-off");
+            assert!(!log.climb.is_empty());
+            // the wind's clock is the take-off's after every step
+            assert_eq!(log.clock.len(), trace.len());
+            for ((t1, tw), row) in log.clock.iter().zip(&trace) {
+                assert_eq!(t1.to_bits(), row.t_s.to_bits());
+                assert_eq!(
+                    tw.to_bits(),
+                    t1.to_bits(),
+                    "wind at {tw} s, take-off at {t1} s"
+                );
+            }
+            let wind = log.wind.as_ref().unwrap();
+            let t_end = trace.last().unwrap().t_s;
+            assert_eq!(wind.time(), t_end);
+            // each climb step [t, t1] holds the air of the wind at the
+            // take-off's time: the turbulence's mean over [t, t1] (steps
+            // within the samples the wind still keeps, 1 s back)
+            let mut turb = Vec::new();
+            for (t, t1, pos, w) in &log.climb {
+                if *t < t_end - 0.9 {
+                    continue;
+                }
+                assert_eq!(
+                    *w,
+                    wind.velocity_over(*t, *t1, pos),
+                    "climb step [{t}, {t1}] s"
+                );
+                // the turbulence part of the held air
+                let mean = wind.velocity_over(*t, *t1, pos) - wind.turbulence_mean(*t, *t1);
+                turb.push(w - mean);
+            }
+            assert!(
+                turb.len() as f64 >= 0.8 / dt_s,
+                "{} steps checked",
+                turb.len()
+            );
+            // the held turbulence changes from every step to the next (at
+            // 5 ms it was a 20 ms staircase: three of four steps repeated)
+            let repeated = turb.windows(2).filter(|p| p[0] == p[1]).count();
+            assert_eq!(repeated, 0, "steps holding the previous step's turbulence");
+        }
+    }
 }
