@@ -306,14 +306,15 @@ impl RailGeometry {
 }
 
 /// (sin ψ, cos ψ) of a rail axis heading ψ [rad] as [`DeckPoint::at`] uses
-/// them (libm's for the frame-A rotation, `wave_motion::fmath`'s for the
-/// rail kinematics), computed once per geometry instead of per deck point.
+/// them (for the frame-A rotation and the rail kinematics alike), computed
+/// once per geometry instead of per deck point. Portable
+/// (`wave_motion::fmath::sin_cos`, not the platform's libm), so a landing's
+/// records at a heading ≠ 0 are the same bits on every platform.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HeadingTrig {
     /// ψ [rad] they are of.
     psi: f64,
-    libm: (f64, f64),
-    portable: (f64, f64),
+    sc: (f64, f64),
 }
 
 impl HeadingTrig {
@@ -321,8 +322,7 @@ impl HeadingTrig {
     pub fn of(psi: f64) -> Self {
         Self {
             psi,
-            libm: psi.sin_cos(),
-            portable: wave_motion::fmath::sin_cos(psi),
+            sc: wave_motion::fmath::sin_cos(psi),
         }
     }
 
@@ -362,19 +362,19 @@ impl DeckPoint {
     pub fn at(g: &RailGeometry, m: &RigidMotion, x: f64, v: f64) -> Self {
         let s = x - g.x_capture;
         let trig = g.heading_trig.for_heading(g.rail.axis_heading_rad);
-        let (sn, cs) = trig.libm;
+        let (sn, cs) = trig.sc;
         let moved = RailConfig {
             x_m: g.rail.x_m + s * cs,
             y_m: g.rail.y_m + s * sn,
             ..g.rail
         };
-        let mut rail = rail_kinematics_sc(&moved, m, trig.portable);
+        let mut rail = rail_kinematics_sc(&moved, m, trig.sc);
         rail.accel_normal -= 2.0 * rail.pitch_rate_rad_s * v;
         let ifc = RailConfig {
             z_m: moved.z_m + g.interface_height_m,
             ..moved
         };
-        let k = rail_kinematics_sc(&ifc, m, trig.portable);
+        let k = rail_kinematics_sc(&ifc, m, trig.sc);
         // body/earth components → A (rail axes at the mean heading)
         let to_a = |u: [f64; 3]| [u[0] * cs + u[1] * sn, -u[0] * sn + u[1] * cs, u[2]];
         let d = to_a(k.displacement_m);
@@ -559,6 +559,14 @@ mod tests {
         );
         assert_ne!(g.heading_trig, fresh.heading_trig);
         assert_eq!(fresh.heading_trig, HeadingTrig::of(-1.1));
+        // portable: the frame-A rotation's sines are wave_motion's (no
+        // libm), the identity at heading 0
+        assert_eq!(
+            fresh.heading_trig.sc,
+            wave_motion::fmath::sin_cos(-1.1),
+            "portable heading sines"
+        );
+        assert_eq!(HeadingTrig::of(0.0).sc, (0.0, 1.0));
     }
 
     #[test]
