@@ -8,7 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{check, OffshoreError};
+use crate::error::{check_lazy, OffshoreError};
 
 /// Capture tolerances, each > 0 (applied as |value| ≤ tolerance).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -69,13 +69,13 @@ impl Tolerances {
     pub fn validate(&self) -> Result<(), OffshoreError> {
         for (c, v) in self.list() {
             let hi = if c.key().ends_with("_rad") { 1.0 } else { 10.0 };
-            check(
-                &format!("tolerances.{}", c.key()),
+            check_lazy(
+                || format!("tolerances.{}", c.key()),
                 v,
                 0.0,
                 hi,
                 true,
-                if hi == 1.0 { "(0, 1] rad" } else { "(0, 10]" },
+                || if hi == 1.0 { "(0, 1] rad" } else { "(0, 10]" }.into(),
             )?;
         }
         Ok(())

@@ -71,10 +71,31 @@ pub(crate) fn check(
     lo_open: bool,
     words: &str,
 ) -> Result<(), OffshoreError> {
+    check_lazy(
+        || field.to_string(),
+        v,
+        lo,
+        hi,
+        lo_open,
+        || words.to_string(),
+    )
+}
+
+/// [`check`] with the field's name and the allowed range built only when
+/// the check fails (validation runs once per landing in campaigns: no
+/// formatting or allocation on the way through).
+pub(crate) fn check_lazy(
+    field: impl FnOnce() -> String,
+    v: f64,
+    lo: f64,
+    hi: f64,
+    lo_open: bool,
+    words: impl FnOnce() -> String,
+) -> Result<(), OffshoreError> {
     let ok = v.is_finite() && (if lo_open { v > lo } else { v >= lo }) && v <= hi;
     if ok {
         Ok(())
     } else {
-        Err(OffshoreError::input(field, Shown(v), words))
+        Err(OffshoreError::input(&field(), Shown(v), &words()))
     }
 }

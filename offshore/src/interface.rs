@@ -10,7 +10,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{check, OffshoreError};
+use crate::error::{check, check_lazy, OffshoreError};
 
 /// One actuator axis.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -26,29 +26,29 @@ pub struct Actuator {
 
 impl Actuator {
     fn validate(&self, name: &str) -> Result<(), OffshoreError> {
-        check(
-            &format!("interface.{name}.travel"),
+        check_lazy(
+            || format!("interface.{name}.travel"),
             self.travel,
             0.0,
             100.0,
             false,
-            "[0, 100] (m or rad)",
+            || "[0, 100] (m or rad)".into(),
         )?;
-        check(
-            &format!("interface.{name}.rate"),
+        check_lazy(
+            || format!("interface.{name}.rate"),
             self.rate,
             0.0,
             1e3,
             false,
-            "[0, 1000] (m/s or rad/s)",
+            || "[0, 1000] (m/s or rad/s)".into(),
         )?;
-        check(
-            &format!("interface.{name}.bandwidth_rad_s"),
+        check_lazy(
+            || format!("interface.{name}.bandwidth_rad_s"),
             self.bandwidth_rad_s,
             0.0,
             1e4,
             true,
-            "(0, 1e4] rad/s",
+            || "(0, 1e4] rad/s".into(),
         )
     }
 }

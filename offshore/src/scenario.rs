@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use wave_motion::PlatformMotionConfig;
 
 use crate::criteria::Tolerances;
-use crate::error::{check, OffshoreError, Shown};
+use crate::error::{check, check_lazy, OffshoreError, Shown};
 use crate::interface::InterfaceConfig;
 
 /// The final approach: aircraft, autopilot, where it starts, how it is dispersed.
@@ -805,13 +805,13 @@ pub(crate) fn check_rail_and_coupling(
     }
     if let Some(x) = x_br_i {
         let x0 = elektrail_model::run::x_start(params);
-        check(
-            "x_br_i",
+        check_lazy(
+            || "x_br_i".into(),
             x,
             x0,
             1000.0,
             true,
-            &format!("(x0, 1000] m, x0 = {x0} m the carriage start"),
+            || format!("(x0, 1000] m, x0 = {x0} m the carriage start"),
         )?;
     }
     coupling.validate()?;
