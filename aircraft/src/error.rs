@@ -30,7 +30,9 @@ impl AircraftError {
 /// `Ok` if `lo <= value <= hi` and finite, else the named error.
 #[inline]
 pub(crate) fn check_range(field: &str, value: f64, lo: f64, hi: f64) -> Result<(), AircraftError> {
-    if value.is_finite() && value >= lo && value <= hi {
+    // finite bounds (the usual constants: folded) imply a finite value
+    let finite = (lo.is_finite() && hi.is_finite()) || value.is_finite();
+    if value >= lo && value <= hi && finite {
         Ok(())
     } else {
         Err(range_error(field, value, lo, hi))
@@ -55,15 +57,16 @@ pub(crate) fn check_pos(field: &str, value: f64, hi: f64) -> Result<(), Aircraft
     }
 }
 
-/// `Ok` if every component is finite with magnitude ≤ `max_norm`.
+/// `Ok` if every component is finite with magnitude ≤ `max_norm` (finite;
+/// compared squared: a NaN or ±∞ component makes |v|² NaN or ∞, which fails
+/// too).
 #[inline]
 pub(crate) fn check_vec(
     field: &str,
     v: &nalgebra::Vector3<f64>,
     max_norm: f64,
 ) -> Result<(), AircraftError> {
-    let (x, y, z) = (v.x, v.y, v.z);
-    if x.is_finite() && y.is_finite() && z.is_finite() && v.norm() <= max_norm {
+    if v.norm_squared() <= max_norm * max_norm && max_norm.is_finite() {
         Ok(())
     } else {
         Err(vec_error(field, v, max_norm))
@@ -76,4 +79,40 @@ fn vec_error(field: &str, v: &nalgebra::Vector3<f64>, max_norm: f64) -> Aircraft
         return AircraftError::new(field, *bad, "finite components");
     }
     AircraftError::new(field, v.norm(), &format!("magnitude ≤ {}", Shown(max_norm)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Vector3;
+
+    /// Non-finite values and components are refused whatever the bounds;
+    /// finite ones by their range (the checks' short forms).
+    #[test]
+    fn checks_refuse_non_finite_and_out_of_range() {
+        let inf = f64::INFINITY;
+        for v in [f64::NAN, inf, -inf] {
+            assert!(check_range("x", v, -1.0, 1.0).is_err());
+            assert!(check_range("x", v, -inf, inf).is_err(), "{v}");
+            assert!(check_range("x", v, 0.0, inf).is_err(), "{v}");
+            for i in 0..3 {
+                let mut w = Vector3::new(0.5, -0.5, 0.25);
+                w[i] = v;
+                let e = check_vec("w", &w, 10.0).unwrap_err();
+                assert_eq!(e.allowed, "finite components");
+                assert!(e.value.is_nan() || e.value == v);
+            }
+        }
+        assert!(check_range("x", 1.0, -1.0, 1.0).is_ok());
+        assert!(check_range("x", -1.0, -1.0, 1.0).is_ok());
+        assert!(check_range("x", 1.0f64.next_up(), -1.0, 1.0).is_err());
+        assert!(check_range("x", 1e300, 0.0, inf).is_ok());
+        assert!(check_range("x", -1e300, -inf, 0.0).is_ok());
+        // |v|² overflows for a huge finite component: refused by magnitude
+        let e = check_vec("w", &Vector3::new(1e200, 0.0, 0.0), 10.0).unwrap_err();
+        assert!(e.allowed.starts_with("magnitude"), "{}", e.allowed);
+        assert!(check_vec("w", &Vector3::new(3.0, 4.0, 0.0), 5.0).is_ok());
+        assert!(check_vec("w", &Vector3::new(3.0, 4.0, 1e-3), 5.0).is_err());
+        assert!(check_vec("w", &Vector3::zeros(), 0.0).is_ok());
+    }
 }
