@@ -329,7 +329,7 @@ impl Aircraft {
         wind: &Vector3<f64>,
         f_ext: &Vector3<f64>,
     ) -> Result<(), AircraftError> {
-        if !(dt.is_finite() && dt > 0.0 && dt <= DT_MAX) {
+        if !(dt > 0.0 && dt <= DT_MAX) {
             return Err(AircraftError::new("dt", dt, &format!("(0, {DT_MAX}] s")));
         }
         check_vec("wind", wind, WIND_MAX)?;

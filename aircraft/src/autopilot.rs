@@ -273,7 +273,7 @@ impl Guidance {
                     if t_go * s_c >= h {
                         // Low: a straight line to (0, 0) needs less than s_cap.
                         self.tau_flare = f64::INFINITY;
-                        return ((-h / t_go).clamp(-cfg.vz_limit, cfg.vz_limit), 0.0);
+                        return (fmath::clamp(-h / t_go, -cfg.vz_limit, cfg.vz_limit), 0.0);
                     }
                     self.tau_flare = flare_tau(h, s_c, t_go, self.tau_flare);
                 }
@@ -296,7 +296,7 @@ impl Guidance {
                 )
             }
         };
-        (vz.clamp(-cfg.vz_limit, cfg.vz_limit), dvz)
+        (fmath::clamp(vz, -cfg.vz_limit, cfg.vz_limit), dvz)
     }
 
     /// The three commands at the current state; `cos_alpha` =
@@ -322,17 +322,23 @@ impl Guidance {
         let lz = fr.e_l.z.max(0.2);
         let l_c = (m * (p.g + a_zc) - thrust * fr.e_x.z - aero.drag.z - f_ext.z) / lz;
         let qs = (aero.dynamic_pressure_pa * p.s_ref).max(1e-9);
-        let c_l_c = (l_c / qs)
-            .min(p.n_z_max * p.weight() / qs)
-            .clamp(p.c_l_min, p.c_l_max);
+        let c_l_c = fmath::clamp(
+            (l_c / qs).min(p.n_z_max * p.weight() / qs),
+            p.c_l_min,
+            p.c_l_max,
+        );
         let alpha = (c_l_c - p.c_l0) / p.c_l_alpha;
         // Airspeed by thrust.
         let along = -m * p.g * fr.e_v.z + f_ext.dot(&fr.e_v);
         let t_c =
             (aero.drag_n - along + m * cfg.k_v * (cfg.airspeed_ref - fr.airspeed)) / ca.max(0.5);
-        let thrust_c = t_c.clamp(p.thrust_min, p.thrust_max);
+        let thrust_c = fmath::clamp(t_c, p.thrust_min, p.thrust_max);
         // Lateral track by bank.
-        let vy_c = (-cfg.k_y * (pos.y - cfg.track_y)).clamp(-cfg.vy_limit, cfg.vy_limit);
+        let vy_c = fmath::clamp(
+            -cfg.k_y * (pos.y - cfg.track_y),
+            -cfg.vy_limit,
+            cfg.vy_limit,
+        );
         let vx = vel.x.max(1.0);
         let (chi_c, chi) = fmath::atan2_2(vy_c, vx, vel.y, vel.x);
         let mut dchi = chi_c - chi;
@@ -345,7 +351,7 @@ impl Guidance {
         let bank = -fmath::atan(v_g * cfg.k_chi * dchi / p.g);
         Commands {
             alpha,
-            bank: bank.clamp(-p.bank_max, p.bank_max),
+            bank: fmath::clamp(bank, -p.bank_max, p.bank_max),
             thrust: thrust_c,
         }
     }

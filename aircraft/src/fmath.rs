@@ -322,6 +322,22 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     }
 }
 
+/// `x` limited to [lo, hi] as `f64::clamp` does it (the same two
+/// comparisons, so the same bits; NaN stays NaN), without its `lo <= hi`
+/// assertion: the bounds are validated configuration, and the hot path has
+/// no panic branch.
+#[inline(always)]
+pub fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
+    let mut x = x;
+    if x < lo {
+        x = lo;
+    }
+    if x > hi {
+        x = hi;
+    }
+    x
+}
+
 /// tan x (= sin/cos).
 pub fn tan(x: f64) -> f64 {
     let (s, c) = sin_cos(x);
@@ -518,6 +534,37 @@ mod tests {
             f64::INFINITY,
         ] {
             check(x);
+        }
+    }
+
+    #[test]
+    fn clamp_is_std_clamp_bit_for_bit() {
+        let vals = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.5,
+            -2.5,
+            1e300,
+            -1e300,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            5e-324,
+        ];
+        for &x in &vals {
+            for &lo in &vals {
+                for &hi in &vals {
+                    if lo <= hi {
+                        assert_eq!(
+                            clamp(x, lo, hi).to_bits(),
+                            x.clamp(lo, hi).to_bits(),
+                            "clamp({x}, {lo}, {hi})"
+                        );
+                    }
+                }
+            }
         }
     }
 

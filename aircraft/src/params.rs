@@ -154,7 +154,11 @@ impl AircraftParams {
     /// Lift coefficient C_L(α) = C_L0 + C_Lα α, held within [C_L,min, C_L,max].
     #[inline]
     pub fn c_l(&self, alpha: f64) -> f64 {
-        (self.c_l0 + self.c_l_alpha * alpha).clamp(self.c_l_min, self.c_l_max)
+        crate::fmath::clamp(
+            self.c_l0 + self.c_l_alpha * alpha,
+            self.c_l_min,
+            self.c_l_max,
+        )
     }
 
     /// Drag coefficient C_D = C_D0 + k (C_L − C_L,md)² (parabolic polar).
