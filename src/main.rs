@@ -54,7 +54,25 @@ enum Command {
 fn main() {
     elektrail::output::install_signal_cleanup();
     let cli = Cli::parse();
-    let res: Result<Verdict, _> = match &cli.command {
+    // a panic (a bug) still ends through `finish`: the outputs committed
+    // before it come into place as they did before the renames were held,
+    // and no held temporary file is left (exit 101 as the default panic)
+    let res = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| dispatch(&cli)));
+    let code = match res {
+        Ok(Ok(v)) => v.exit().code(),
+        Ok(Err(e)) => {
+            eprintln!("error: {e}");
+            e.exit.code()
+        }
+        Err(_) => 101,
+    };
+    // the outputs into place together, then exit (an interrupt either came
+    // before and removed them all, or is not acted on any more)
+    elektrail::output::finish(code)
+}
+
+fn dispatch(cli: &Cli) -> Result<Verdict, cli::verdict::CliError> {
+    match &cli.command {
         Command::Campaign(a) => cli::campaign::run(a),
         Command::Merge(a) => cli::merge::run(a),
         Command::Land(a) => cli::land::run(a),
@@ -65,12 +83,5 @@ fn main() {
         Command::Simulate(a) => cli::simulate::run(a),
         Command::Waves(a) => cli::waves::run(a),
         Command::Run(a) => cli::run::run(a),
-    };
-    match res {
-        Ok(v) => std::process::exit(v.exit().code()),
-        Err(e) => {
-            eprintln!("error: {e}");
-            std::process::exit(e.exit.code());
-        }
     }
 }

@@ -11,6 +11,15 @@
 //!   signal (SIGINT/SIGTERM/SIGHUP, see [`install_signal_cleanup`]) removes the
 //!   temporary file, so nothing half-written is ever left under the target's
 //!   name. An existing target keeps its permissions.
+//! * In the command-line program (after [`install_signal_cleanup`]) the
+//!   renames of a command's committed outputs are **held** and done together
+//!   by [`finish`], which ends the process holding the signal handler's lock:
+//!   an interrupt either comes before it (every temporary file removed, exit
+//!   130, no output in place) or not at all (exit with the command's code,
+//!   every output in place) — never exit 130 beside a complete output. What
+//!   a run reads back or resumes from (the campaign's chunks and results) is
+//!   renamed at once ([`StreamingWriter::commit_now`]); the campaign's
+//!   `manifest.json`, its mark of completeness, is held.
 //! * Paths and extensions are checked by [`OutputPath::parse`] **before any
 //!   computing**: the extension against the allowed list, the directory exists
 //!   and a file can be created in it; every message names the argument
@@ -42,26 +51,99 @@ pub const JSON: &[&str] = &["json"];
 /// Allowed extensions of a plot (SVG or PNG, chosen by the extension).
 pub const PLOT: &[&str] = &["svg", "png"];
 
-/// Temporary files not yet committed; removed by the signal handler.
-static PENDING: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+/// Temporary files not yet in place (removed by the signal handler) and the
+/// held renames ([`finish`]).
+static PENDING: Mutex<Pending> = Mutex::new(Pending {
+    temps: Vec::new(),
+    held: Vec::new(),
+});
+/// Commits hold their renames until [`finish`] (set by
+/// [`install_signal_cleanup`]).
+static HOLD: AtomicBool = AtomicBool::new(false);
 /// Some output or `--json` writes to stdout: the report goes to stderr.
 static STDOUT_CLAIMED: AtomicBool = AtomicBool::new(false);
 static STDOUT_OWNER: Mutex<Option<String>> = Mutex::new(None);
 static TEMP_COUNTER: AtomicU64 = AtomicU64::new(0);
 
-/// Install the SIGINT/SIGTERM/SIGHUP handler (the `ctrlc` crate): it removes
-/// every temporary file not yet committed and exits with code 130. Call once
-/// at start-up; a second call is a no-op.
-pub fn install_signal_cleanup() {
-    let _ = ctrlc::set_handler(|| {
-        // Holding the lock also waits for a commit in progress to finish its rename.
-        let mut p = PENDING.lock().unwrap_or_else(|e| e.into_inner());
-        for f in p.drain(..) {
+/// The temporary files not yet in place and the renames held for [`finish`].
+struct Pending {
+    temps: Vec<PathBuf>,
+    /// (temporary, target, `ARG PATH` for messages), in commit order.
+    held: Vec<(PathBuf, PathBuf, String)>,
+}
+
+impl Pending {
+    /// Remove every temporary file (the signal handler's cleanup): no held
+    /// output comes into place.
+    fn remove_all(&mut self) {
+        self.held.clear();
+        for f in self.temps.drain(..) {
             let _ = fs::remove_file(f);
         }
+    }
+
+    /// Rename the held outputs into place in commit order; the messages of
+    /// the renames that failed (their temporary files removed). A temporary
+    /// file never committed is removed.
+    fn rename_held(&mut self) -> Vec<String> {
+        let mut errors = Vec::new();
+        for (tmp, dst, label) in self.held.drain(..) {
+            if let Err(e) = fs::rename(&tmp, &dst) {
+                let _ = fs::remove_file(&tmp);
+                errors.push(format!("{label}: {e}"));
+            }
+            self.temps.retain(|x| x != &tmp);
+        }
+        for f in self.temps.drain(..) {
+            let _ = fs::remove_file(f);
+        }
+        errors
+    }
+}
+
+fn pending() -> std::sync::MutexGuard<'static, Pending> {
+    PENDING.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Install the SIGINT/SIGTERM/SIGHUP handler (the `ctrlc` crate): it removes
+/// every temporary file not yet in place and exits with code 130. From then
+/// on the renames of committed outputs are held until [`finish`], which must
+/// end the process (the module docs say why). Call once at start-up; a
+/// second call is a no-op.
+pub fn install_signal_cleanup() {
+    if ctrlc::set_handler(|| {
+        // Holding the lock also waits for a rename in progress to finish; and
+        // `finish` exits holding it, so from its start on this never runs.
+        // The guard is held until the exit: no temporary file is created and
+        // no output renamed after the cleanup.
+        let mut p = pending();
+        p.remove_all();
         eprintln!("interrupted: temporary output files removed");
         std::process::exit(Exit::Interrupted.code());
-    });
+    })
+    .is_ok()
+    {
+        HOLD.store(true, Ordering::SeqCst);
+    }
+}
+
+/// End the process with `code` [exit code]: the held outputs are renamed
+/// into place together under the signal handler's lock, and the process
+/// exits still holding it, so an interrupt from here on is not acted on
+/// (the outputs are complete). A rename that fails is reported (`error:
+/// ARG PATH: …`) and turns a success or failure verdict (0, 1) into exit 3.
+pub fn finish(code: i32) -> ! {
+    let mut p = pending();
+    let errors = p.rename_held();
+    let mut code = code;
+    for e in &errors {
+        eprintln!("error: {e}");
+        if code == Exit::Success.code() || code == Exit::Failed.code() {
+            code = Exit::Io.code();
+        }
+    }
+    let _ = io::stdout().flush();
+    std::process::exit(code);
 }
 
 /// Claim stdout for `arg` (an output `-` or `--json`); a second claim is a
@@ -229,7 +311,7 @@ impl OutputPath {
             // SIGINT here cannot leave the probe behind.
             let probe = temp_name(&resolved);
             {
-                let _no_signal_exit = PENDING.lock().unwrap_or_else(|e| e.into_inner());
+                let _no_signal_exit = pending();
                 File::create(&probe)
                     .map_err(|e| bad(format!("cannot create a file in {}: {e}", dir.display())))?;
                 let _ = fs::remove_file(&probe);
@@ -293,6 +375,14 @@ impl OutputPath {
         self.write_atomic(|w| w.write_all(bytes))
     }
 
+    /// [`write_bytes`](Self::write_bytes) renamed into place at once
+    /// ([`StreamingWriter::commit_now`]).
+    pub fn write_bytes_now(&self, bytes: &[u8]) -> Result<(), CliError> {
+        let mut w = self.streaming()?;
+        w.write_all(bytes).map_err(|e| self.io_error(e))?;
+        w.commit_now()
+    }
+
     /// A writer for long outputs: rows are written as they are computed; for a
     /// regular file into the temporary file, renamed by
     /// [`commit`](StreamingWriter::commit). Dropping it uncommitted (error,
@@ -313,8 +403,8 @@ impl OutputPath {
                 let tmp = temp_name(p);
                 let file = {
                     // Register before creating, so a signal in between still cleans up.
-                    let mut pending = PENDING.lock().unwrap_or_else(|e| e.into_inner());
-                    pending.push(tmp.clone());
+                    let mut pending = pending();
+                    pending.temps.push(tmp.clone());
                     File::create(&tmp)
                 };
                 let file = match file {
@@ -356,8 +446,7 @@ fn temp_name(target: &Path) -> PathBuf {
 }
 
 fn unregister(tmp: &Path) {
-    let mut p = PENDING.lock().unwrap_or_else(|e| e.into_inner());
-    p.retain(|x| x != tmp);
+    pending().temps.retain(|x| x != tmp);
 }
 
 enum Sink {
@@ -394,8 +483,20 @@ impl StreamingWriter {
         CliError::io(format!("{} {}: {e}", self.arg, self.shown))
     }
 
-    /// Flush, `fsync` and rename into place (regular files); flush otherwise.
-    pub fn commit(mut self) -> Result<(), CliError> {
+    /// Flush, `fsync` and rename into place (regular files; in the
+    /// command-line program held until [`finish`]); flush otherwise.
+    pub fn commit(self) -> Result<(), CliError> {
+        let hold = HOLD.load(Ordering::SeqCst);
+        self.commit_with(hold)
+    }
+
+    /// [`commit`](Self::commit) renaming at once whatever the program holds:
+    /// for files the run reads back or resumes from.
+    pub fn commit_now(self) -> Result<(), CliError> {
+        self.commit_with(false)
+    }
+
+    fn commit_with(mut self, hold: bool) -> Result<(), CliError> {
         let w = self.w.take().expect("writer present until commit");
         let sink = w.into_inner().map_err(|e| self.err(e.error()))?;
         match sink {
@@ -407,9 +508,15 @@ impl StreamingWriter {
             }
         }
         if let Some((tmp, dst)) = self.tmp.take() {
-            let mut pending = PENDING.lock().unwrap_or_else(|e| e.into_inner());
+            let mut pending = pending();
+            if hold {
+                // complete: into place at `finish` (the handler removes it)
+                let label = format!("{} {}", self.arg, self.shown);
+                pending.held.push((tmp, dst, label));
+                return Ok(());
+            }
             let r = fs::rename(&tmp, &dst);
-            pending.retain(|x| x != &tmp);
+            pending.temps.retain(|x| x != &tmp);
             drop(pending);
             if let Err(e) = r {
                 let _ = fs::remove_file(&tmp);
@@ -538,6 +645,84 @@ mod tests {
         drop(held);
         t.join().unwrap().unwrap();
         assert!(leftovers(&d).is_empty());
+    }
+
+    /// This test's entries of the shared pending list, taken out of it (the
+    /// other tests of this process run beside it).
+    fn take_pending_under(d: &Path) -> Pending {
+        let mut p = pending();
+        let mine = Pending {
+            temps: p
+                .temps
+                .iter()
+                .filter(|t| t.starts_with(d))
+                .cloned()
+                .collect(),
+            held: p
+                .held
+                .iter()
+                .filter(|h| h.0.starts_with(d))
+                .cloned()
+                .collect(),
+        };
+        p.temps.retain(|t| !t.starts_with(d));
+        p.held.retain(|h| !h.0.starts_with(d));
+        mine
+    }
+
+    /// The command-line program's held commits (the interrupts test's flake:
+    /// a SIGINT right after the last rename exited 130 beside a complete
+    /// output): committed outputs stay temporary files until `finish`
+    /// renames them all; the signal handler's cleanup before that leaves
+    /// neither an output nor a temporary file; a failing rename names the
+    /// argument and removes its temporary file.
+    #[test]
+    fn held_commits_come_into_place_together_or_not_at_all() {
+        let d = dir("held");
+        let (a, b) = (d.join("a.csv"), d.join("b.svg"));
+        for interrupted in [true, false] {
+            for (p, bytes) in [(&a, &b"x\n"[..]), (&b, &b"<svg/>\n"[..])] {
+                let out = OutputPath::parse("--out", p, &[]).unwrap();
+                let mut w = out.streaming().unwrap();
+                w.write_all(bytes).unwrap();
+                w.commit_with(true).unwrap();
+                assert!(!p.exists(), "held: {} not yet in place", p.display());
+            }
+            assert_eq!(leftovers(&d).len(), 2);
+            let mut mine = take_pending_under(&d);
+            assert_eq!((mine.temps.len(), mine.held.len()), (2, 2));
+            if interrupted {
+                mine.remove_all();
+                assert!(!a.exists() && !b.exists(), "interrupted: nothing in place");
+            } else {
+                assert!(mine.rename_held().is_empty());
+                assert_eq!(fs::read_to_string(&a).unwrap(), "x\n");
+                assert_eq!(fs::read_to_string(&b).unwrap(), "<svg/>\n");
+            }
+            assert!(leftovers(&d).is_empty());
+            assert!(mine.temps.is_empty() && mine.held.is_empty());
+        }
+        // a rename that fails at the end: named, its temporary file removed
+        let c = d.join("c.json");
+        let out = OutputPath::parse("--record", &c, JSON).unwrap();
+        let mut w = out.streaming().unwrap();
+        w.write_all(b"{}").unwrap();
+        w.commit_with(true).unwrap();
+        fs::create_dir(&c).unwrap();
+        fs::write(c.join("occupied"), "").unwrap();
+        let errors = take_pending_under(&d).rename_held();
+        assert_eq!(errors.len(), 1);
+        assert!(
+            errors[0].starts_with("--record ") && errors[0].contains("c.json"),
+            "{errors:?}"
+        );
+        assert!(leftovers(&d).is_empty());
+        // commit_now renames at once even where commits are held
+        let e = d.join("chunk.csv");
+        let out = OutputPath::parse("--out", &e, CSV).unwrap();
+        out.write_bytes_now(b"1\n").unwrap();
+        assert_eq!(fs::read_to_string(&e).unwrap(), "1\n");
+        assert!(take_pending_under(&d).temps.is_empty());
     }
 
     #[test]

@@ -473,7 +473,7 @@ pub fn finalise(dir: &Path) -> Result<Summary, CliError> {
         samples: summary.samples,
         files: listed,
     };
-    write_atomic(
+    super::store::write_manifest(
         &d.manifest(),
         (serde_json::to_string_pretty(&m).map_err(|e| e.to_string())? + "\n").as_bytes(),
     )?;

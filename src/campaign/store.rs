@@ -5,7 +5,7 @@
 //! OUT/chunks/00000012.csv    the samples of chunk 12, complete (written to .partial, then renamed)
 //! OUT/shard-2-of-4.done      a shard finished all its chunks (shard runs only)
 //! OUT/samples.csv, summary.*, operability.json, sizing.csv, *.svg   results
-//! OUT/manifest.json          written LAST: the results are complete
+//! OUT/manifest.json          written LAST (renamed as the process ends): the results are complete
 //! ```
 //!
 //! A chunk file exists only when all its samples are in it; a killed run
@@ -146,7 +146,16 @@ impl Dir {
 
 /// Write `bytes` to `path` through the one output module
 /// ([`crate::output`]): a hidden `.partial` temporary file, fsynced, renamed
-/// over the target (removed on failure or a signal).
+/// over the target at once (removed on failure or a signal): the run reads
+/// its chunks back and a `--resume` continues from them.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
+    crate::output::OutputPath::parse("--out", path, &[])?.write_bytes_now(bytes)
+}
+
+/// Write `manifest.json` (`bytes` to `path`) as [`write_atomic`] does, its
+/// rename held in the command-line program until the process ends
+/// ([`crate::output::finish`]): an interrupted campaign (exit 130) never has
+/// one.
+pub fn write_manifest(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
     crate::output::OutputPath::parse("--out", path, &[])?.write_bytes(bytes)
 }
