@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="UavApproach"
-  guid="{c0957d26-5f70-f9d5-e30e-9984a47a4f11}"
+  guid="{04b60a93-72f8-16b9-809b-970bde3a56cb}"
   description="AP3-like tethered aircraft on final approach to the ElektRail carriage (elektrail-aircraft: autopilot, wind shear, Dryden turbulence, navigation sensor, initial dispersion; seeded as elektrail land), frame A outputs and the measured track the synchronisation uses"
   version="0.1.0"
   generationTool="elektrail-fmu 0.1.0"
@@ -49,7 +49,7 @@
     <Category name="logCalls" description="Every FMI function call with its arguments"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="10" tolerance="1e-6" stepSize="0.04"/>
+  <DefaultExperiment startTime="0" stopTime="10" tolerance="1e-6" stepSize="0.08"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="seed" valueReference="1" description="Landing seed, as elektrail land --seed (default 11): split into the turbulence, navigation-noise and initial-dispersion streams exactly as the landing does (elektrail_offshore::Seeds::split); ignored when seed_u64 is non-empty" causality="parameter" variability="fixed" initial="exact">
@@ -84,8 +84,8 @@
       <Real unit="m" min="0.5" max="200" start="10"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="solver.dt_max" valueReference="8" description="The aircraft&apos;s step on the approach, 1e-4 ... 0.1 s (the landing&apos;s coupling.dt_approach_s, 0.04 s): the aircraft steps on the landing&apos;s own grid (elektrail_offshore::Coupling::step_at with the landing.* inputs; 0.02 s once planned, 0.005 s in the window, 0.05 s after it), independent of the communication step; outputs between grid points are interpolated" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0001" max="0.1" start="0.04"/>
+    <ScalarVariable name="solver.dt_max" valueReference="8" description="The aircraft&apos;s step on the approach, 1e-4 ... 0.1 s (the landing&apos;s coupling.dt_approach_s, 0.08 s): the aircraft steps on the landing&apos;s own grid (elektrail_offshore::Coupling::step_at with the landing.* inputs; 0.02 s once planned, 0.005 s in the window, 0.05 s after it), independent of the communication step; outputs between grid points are interpolated" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0001" max="0.1" start="0.08"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="approach.dispersion.x" valueReference="9" description="sigma of the initial along-track offset, 0 ... 250 m (LandingInputs approach.dispersion.x_m; landing default 5 m, assumed)" causality="parameter" variability="fixed" initial="exact">

@@ -24,7 +24,10 @@ use coupling_tolerance::{
 use elektrail_fmu::models::elektrail_landing::{first_failed_code, MARGIN_KEYS};
 use elektrail_fmu::models::{self, ModelEntry};
 use elektrail_fmu::variables::VarType;
-use elektrail_offshore::{land, LandingInputs, LandingRecord, Outcome, Seeds};
+use elektrail_offshore::criteria::margin;
+use elektrail_offshore::{
+    land, land_with_trace, LandingInputs, LandingRecord, Outcome, Seeds, TraceRow,
+};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiInstance;
@@ -263,20 +266,29 @@ impl<'a> Side<'a> {
     }
 }
 
-/// Largest tolerance (in margin units) of a criterion that may explain a
-/// decision flip as an edge case. A margin runs from 0 (the value at its
-/// tolerance) to 1 (the value 0), so "m_i ≤ tol_i" says something only where
-/// tol_i is a small part of that range: with tol_i ≥ 1 (dvx, sink rate at
-/// 20 ms, from the worst case of the late navigation samples) every
-/// capture is "at the edge" and a flip of any cause would pass. At 0.1 a
-/// flip is accepted only where the deciding value was within 10 % of its
-/// tolerance of failing. Measured (ziggurat normals, the cases of
-/// `coupled_landing_mode_is_the_landing_at_1_and_20_ms`): at 1 and 5 ms
-/// every capture criterion's tolerance is ≤ 0.03 margin units, at 20 ms
-/// none of dx, dvx, sink rate, dz is below 0.19: at 20 ms (and 1 ms against
-/// 20 ms, the sum of both) the decisions must be equal; the edge rule
-/// applies at 1 and 5 ms.
-const MAX_DECIDING_TOL: f64 = 0.1;
+/// The edge band (in margin units): a criterion explains a decision flip as
+/// an edge case only where its margin is within min(tol_i, MAX_EDGE_BAND)
+/// of 0. A margin runs from 0 (the value at its tolerance) to 1 (the value
+/// 0), so "m_i ≤ tol_i" alone says something only where tol_i is a small
+/// part of that range: with tol_i ≥ 1 (dvx, sink rate at 20 ms, from the
+/// worst case of the late navigation samples) every capture would be "at
+/// the edge" and a flip of any cause would pass (review 6 F3). Capped at
+/// 0.1, a flip is accepted only where the deciding value was within 10 % of
+/// its tolerance of failing, on every criterion; a criterion with a loose
+/// derived tolerance is not excluded (until 24 Dec 2026 it was: that made
+/// "the decisions at 20 ms are equal" an assertion about the chosen seeds,
+/// not a consequence of the derivation — a loose upper bound on |Δ margin|
+/// does not make a small actual |Δ| impossible, and a capture is decided by
+/// a criterion crossing 0, within one grid step's change of it, so a
+/// capture one 5 ms step apart at that criterion's edge is the expected
+/// edge case: barge Hs 4 seed 4 at the 80 ms approach step, H = 20 ms,
+/// sink-rate margin at 7.955 s −0.006 in `land`, +0.010 through the FMUs:
+/// |Δ| 0.016 against a derived 0.53; docs/fmi-layer.md). Measured (the
+/// cases of `coupled_landing_mode_is_the_landing_at_1_and_20_ms`): at 1 and
+/// 5 ms every capture criterion's tolerance is ≤ 0.03 margin units (the
+/// band is the tolerance), at 20 ms dx, dvx, sink rate, dz are above 0.1
+/// (the band is 0.1).
+const MAX_EDGE_BAND: f64 = 0.1;
 
 /// How two runs of the same landing compare against the tolerance `tol`
 /// (in margin units) of their distance.
@@ -284,23 +296,31 @@ const MAX_DECIDING_TOL: f64 = 0.1;
 enum Comparison {
     /// The same capture instant (or both without one): every margin within
     /// `tol` (`ratio` ≤ 1); the decisions equal, or different only where a
-    /// margin with a tolerance ≤ [`MAX_DECIDING_TOL`] is within it of 0
-    /// (then on both sides of 0).
+    /// margin is within its edge band min(tol_i, [`MAX_EDGE_BAND`]) of 0
+    /// on both sides of 0.
     Same { ratio: f64, key: &'static str },
     /// Different capture instants (one a grid step later, or a wave-off):
     /// the margins are of different instants and not compared. Legitimate
     /// only at a criterion's edge: at the earlier capture every criterion
     /// held, and at that instant the other run failed one, i, so that run's
     /// margin m_i ≥ 0 is within tol_i of the other's < 0: some capture
-    /// criterion's margin of the earlier capturer is ≤ its tolerance. `edge`
-    /// is min_i m_i / tol_i of that run over the criteria whose tolerance is
-    /// ≤ [`MAX_DECIDING_TOL`] (∞ when there is none: then no flip is
-    /// legitimate; ≤ 1 asserted).
+    /// criterion's margin of the earlier capturer is ≤ its tolerance, and to
+    /// say something ≤ [`MAX_EDGE_BAND`]. `edge` is min_i m_i / band_i of
+    /// that run, band_i = min(tol_i, [`MAX_EDGE_BAND`]) (≤ 1 asserted).
     CaptureMoved {
         earlier: String,
         edge: f64,
         key: &'static str,
     },
+}
+
+/// A criterion's edge band: min(tol_i, [`MAX_EDGE_BAND`]) margin units.
+fn band(tol: f64) -> f64 {
+    if tol.is_nan() {
+        f64::NAN
+    } else {
+        tol.min(MAX_EDGE_BAND)
+    }
 }
 
 fn compare(a: &Side, b: &Side, tol: &[f64; 12]) -> Comparison {
@@ -318,12 +338,12 @@ fn compare(a: &Side, b: &Side, tol: &[f64; 12]) -> Comparison {
         (None, Some(_)) => b,
         _ => a,
     };
-    let (mut edge, mut key) = (f64::INFINITY, "no criterion with a small enough tolerance");
+    let (mut edge, mut key) = (f64::INFINITY, "no capture criterion with a tolerance");
     for (i, c) in MARGIN_KEYS.iter().enumerate().take(8) {
-        if tol[i].is_nan() || tol[i] > MAX_DECIDING_TOL {
+        if tol[i].is_nan() {
             continue;
         }
-        let r = first.margins[i] / tol[i];
+        let r = first.margins[i] / band(tol[i]);
         if r.is_nan() || r < edge {
             edge = if r.is_nan() { f64::INFINITY } else { r };
             key = c.key();
@@ -347,17 +367,16 @@ fn check(what: &str, a: &Side, b: &Side, tol: &[f64; 12]) -> (bool, f64, &'stati
                 "{what}: {key} differs by {ratio} of its derived tolerance"
             );
             if flip {
-                // a sign differs: only where both are within the tolerance
-                // of 0 and that tolerance is small enough to decide
+                // a sign differs: only where both are within the edge band
+                // of 0
                 let straddles = (0..12).any(|i| {
                     (a.margins[i] >= 0.0) != (b.margins[i] >= 0.0)
-                        && tol[i] <= MAX_DECIDING_TOL
-                        && a.margins[i].abs() <= tol[i]
-                        && b.margins[i].abs() <= tol[i]
+                        && a.margins[i].abs() <= band(tol[i])
+                        && b.margins[i].abs() <= band(tol[i])
                 });
                 assert!(
                     straddles,
-                    "{what}: decisions {:?} vs {:?} differ, no margin within its tolerance (≤ {MAX_DECIDING_TOL}) of 0",
+                    "{what}: decisions {:?} vs {:?} differ, no margin within its edge band (its tolerance, at most {MAX_EDGE_BAND}) of 0",
                     a.decision, b.decision
                 );
                 println!(
@@ -369,12 +388,12 @@ fn check(what: &str, a: &Side, b: &Side, tol: &[f64; 12]) -> (bool, f64, &'stati
         }
         Comparison::CaptureMoved { earlier, edge, key } => {
             println!(
-                "{what}: capture instants differ ({:?} vs {:?}), decisions {:?} vs {:?}; the earlier capture ({earlier}) is at {key}'s edge: margin {edge:.3} of its tolerance",
+                "{what}: capture instants differ ({:?} vs {:?}), decisions {:?} vs {:?}; the earlier capture ({earlier}) is at {key}'s edge: margin {edge:.3} of its edge band",
                 a.capture_time, b.capture_time, a.decision, b.decision
             );
             assert!(
                 edge <= 1.0,
-                "{what}: capture instants {:?} vs {:?} differ but the earlier capture ({earlier}) has every margin beyond its tolerance (smallest {key}: {edge})",
+                "{what}: capture instants {:?} vs {:?} differ but the earlier capture ({earlier}) has every margin beyond its edge band (smallest {key}: {edge})",
                 a.capture_time,
                 b.capture_time
             );
@@ -427,7 +446,8 @@ fn a_decision_flip_is_accepted_only_at_a_criterion_edge() {
 
     // The tolerances the coupled test derives at H = 20 ms (barge Hs 2
     // seed 1: dx 0.25, dvx 1.2, sink 0.9, dz 0.3 margin units): a tolerance
-    // ≥ 1 puts every capture "at the edge", so none of these may decide.
+    // ≥ 1 would put every capture "at the edge"; the edge band caps each at
+    // MAX_EDGE_BAND (0.1).
     let mut tol20 = [0.02; 12];
     tol20[0] = 0.25; // dx
     tol20[1] = 0.25; // dy
@@ -437,19 +457,31 @@ fn a_decision_flip_is_accepted_only_at_a_criterion_edge() {
     let fails20 =
         |a: &Side, b: &Side| catch_unwind(AssertUnwindSafe(|| check("t", a, b, &tol20))).is_err();
     // all margins 0.5 captured against a wave-off: must fail (0.5/1.2 ≤ 1
-    // passed before MAX_DECIDING_TOL)
+    // passed before the edge band)
     assert!(fails20(&captured, &waved_off));
     assert!(fails20(&waved_off, &captured));
     assert!(fails20(&captured, &later));
-    // even a sink margin inside its 20 ms tolerance does not decide
-    assert!(fails20(&at_edge, &waved_off));
-    // a margin whose 20 ms tolerance is small (dyaw 0.02) still may
+    // a sink margin inside its 20 ms tolerance (0.9) but beyond the band
+    // (0.3 > 0.1) does not decide; one within the band (0.004) does
+    let mut m = [0.5; 12];
+    m[3] = 0.3;
+    let inside_tol = side((1, 0, false), Some(7.7), m);
+    assert!(fails20(&inside_tol, &waved_off));
+    assert!(fails20(&inside_tol, &later));
+    assert!(check("t", &at_edge, &waved_off, &tol20).0);
+    assert!(check("t", &at_edge, &later, &tol20).0);
+    // a margin whose 20 ms tolerance is small (dyaw 0.02): its band is its
+    // tolerance (0.01 decides, 0.05 does not)
     let mut m = [0.5; 12];
     m[5] = 0.01;
     let yaw_edge = side((1, 0, false), Some(7.7), m);
     assert!(check("t", &yaw_edge, &waved_off, &tol20).0);
+    m[5] = 0.05;
+    let yaw_beyond = side((1, 0, false), Some(7.7), m);
+    assert!(fails20(&yaw_beyond, &waved_off));
     // the same instant: a flip straddling 0 on sink rate (tolerance 0.9)
-    // fails; on the stop (tolerance 0.02) it is an edge case
+    // at ±0.3 fails (beyond the band), at ±0.05 it is an edge case; on the
+    // stop (tolerance 0.02) too
     let mut m = [0.5; 12];
     m[3] = -0.3;
     let sink_fails = side((2, 4, false), Some(7.7), m);
@@ -457,7 +489,81 @@ fn a_decision_flip_is_accepted_only_at_a_criterion_edge() {
     m[3] = 0.3;
     let sink_holds = side((1, 0, false), Some(7.7), m);
     assert!(fails20(&sink_holds, &sink_fails));
+    let mut m = [0.5; 12];
+    m[3] = -0.05;
+    let sink_just_fails = side((2, 4, false), Some(7.7), m);
+    m[3] = 0.05;
+    let sink_just_holds = side((1, 0, false), Some(7.7), m);
+    assert!(check("t", &sink_just_holds, &sink_just_fails, &tol20).0);
     assert!(check("t", &stop_holds, &stop_fails, &tol20).0);
+}
+
+/// Where the FMUs capture before `land` (on the exact deck), `land`'s own
+/// trace at the FMUs' capture instant must show the edge case the
+/// comparison inferred: some capture criterion of the trace (dx, dvx, sink
+/// rate, dz) failed there in `land`, its margin within that criterion's
+/// derived tolerance of the FMUs' (≥ 0) at the same instant, so the two
+/// straddle 0 (the instant's other criteria are not in the trace: their
+/// tolerances are small and the comparison's edge rule covers them).
+/// `edge_key` is the criterion the comparison found at its edge: when it is
+/// one of the trace's, land's margin of some trace criterion must be < 0
+/// there (asserted). `None` when the FMUs did not capture first.
+fn confirm_earlier_fmu_capture(
+    what: &str,
+    c: &Coupled,
+    exact: &LandingRecord,
+    trace: &[TraceRow],
+    tol: &[f64; 12],
+    edge_key: &str,
+) -> Option<bool> {
+    let (Some(t_land), false) = (exact.capture_time_s, c.wave_off) else {
+        return None;
+    };
+    if c.capture_time <= 0.0 || c.capture_time >= t_land - 1e-9 {
+        return None;
+    }
+    let Some(r) = trace.iter().find(|r| (r.t_s - c.capture_time).abs() < 1e-9) else {
+        panic!(
+            "{what}: no land trace row at the FMUs' capture {}",
+            c.capture_time
+        );
+    };
+    let t = exact.inputs.tolerances;
+    // (margin index in MARGIN_KEYS order, land's margin at the instant)
+    let at = [
+        (0, margin(r.dx_m, t.dx_m)),
+        (2, margin(r.dvx_m_s, t.dvx_m_s)),
+        (3, margin(r.sink_rate_m_s, t.sink_rate_m_s)),
+        (4, margin(r.dz_m, t.dz_m)),
+    ];
+    let mut straddled = false;
+    for (i, m_land) in at {
+        let m_fmu = c.margins[i];
+        println!(
+            "{what}: land at the FMUs' capture {:.4} s: {} margin {m_land:.4} (FMUs {m_fmu:.4}, |Δ| {:.4}, derived tolerance {:.4})",
+            c.capture_time,
+            MARGIN_KEYS[i].key(),
+            (m_fmu - m_land).abs(),
+            tol[i]
+        );
+        assert!(
+            (m_fmu - m_land).abs() <= tol[i],
+            "{what}: at the FMUs' capture {} s {} differs from land's by {} (> its tolerance {})",
+            c.capture_time,
+            MARGIN_KEYS[i].key(),
+            (m_fmu - m_land).abs(),
+            tol[i]
+        );
+        straddled |= m_land < 0.0 && m_fmu >= 0.0;
+    }
+    if at.iter().any(|(i, _)| MARGIN_KEYS[*i].key() == edge_key) {
+        assert!(
+            straddled,
+            "{what}: the FMUs capture at {} s at {edge_key}'s edge, but land's trace fails none of dx, dvx, sink rate, dz there",
+            c.capture_time
+        );
+    }
+    Some(straddled)
 }
 
 #[test]
@@ -477,7 +583,9 @@ fn coupled_landing_mode_is_the_landing_at_1_and_20_ms() {
                 sea: Some(barge(4.0)),
                 ..LandingInputs::default()
             },
-            vec![1, 2, 3, 4],
+            // seeds 1–6: at the 80 ms approach step the first failing
+            // landing of barge Hs 4 is seed 6 (seed 4 failed at 40 ms)
+            vec![1, 2, 3, 4, 5, 6],
         ),
     ];
     let (mut worst_land, mut worst_step) = ((0.0f64, ""), (0.0f64, ""));
@@ -489,7 +597,7 @@ fn coupled_landing_mode_is_the_landing_at_1_and_20_ms() {
             let rec = land(inp, seed).unwrap();
             // the same landing on the exact deck (what the FMUs carry), and
             // land's own deck-node error against it (coupling_tolerance)
-            let exact = land(&exact_deck(inp), seed).unwrap();
+            let (exact, exact_trace) = land_with_trace(&exact_deck(inp), seed).unwrap();
             let node = deck_node_error(&rec, &exact);
             let node_max = node.iter().fold(0.0f64, |a, &b| a.max(b));
             worst_node = worst_node.max(node_max);
@@ -520,6 +628,14 @@ fn coupled_landing_mode_is_the_landing_at_1_and_20_ms() {
                 if ratio > worst_exact.0 {
                     worst_exact = (ratio, key);
                 }
+                confirm_earlier_fmu_capture(
+                    &format!("{name} seed {seed} H {h}"),
+                    c,
+                    &exact,
+                    &exact_trace,
+                    tol,
+                    key,
+                );
                 // against land's record: plus its deck-node error
                 let tol = &sum(tol, &node);
                 let dm = margin_diff(&c.margins, &want);

@@ -2,7 +2,7 @@
 //! as the SSD says (parameter bindings, connections; Jacobi coupling with
 //! zero-order hold) at 1 ms and 20 ms communication steps, against
 //! `elektrail_offshore::land` for the SSD's sea and seed, and for a
-//! failing landing (barge Hs 4, seed 4: the SSD's bindings changed the way a
+//! failing landing (barge Hs 4, seed 6: the SSD's bindings changed the way a
 //! user changes them): the same `result`, `first_failed` and wave-off,
 //! margins within the derived coupling tolerance (`coupling_tolerance`,
 //! docs/fmi-layer.md "Coupling tolerance"; issue 10, items 2 and 5).
@@ -238,19 +238,20 @@ fn max_diff(a: &[f64; 12], b: &[f64; 12]) -> f64 {
 fn the_ssd_system_is_the_landing_at_1_and_20_ms() {
     use wave_motion::PlatformPreset;
     // the SSD as written, and a failing landing: barge Hs 4 with the rail
-    // point (0, 0, 5) m, seed 4 (elektrail land --platform barge --hs 4
-    // --tp 8 --rail-x 0 --rail-z 5 --seed 4 fails on the sink rate)
+    // point (0, 0, 5) m, seed 6 (elektrail land --platform barge --hs 4
+    // --tp 8 --rail-x 0 --rail-z 5 --seed 6 fails on the sink rate; seed 4
+    // did at the 40 ms approach step, before 24 Dec 2026 session 7)
     let failing: Vec<(&str, &str, Bound)> = vec![
         ("PlatformMotion", "sea.Hs", Bound::Real(4.0)),
         ("PlatformMotion", "platform.preset", Bound::Integer(1)),
-        ("PlatformMotion", "sea.landing_seed", Bound::Integer(4)),
+        ("PlatformMotion", "sea.landing_seed", Bound::Integer(6)),
         ("PlatformMotion", "rail.x", Bound::Real(0.0)),
         ("PlatformMotion", "rail.z", Bound::Real(5.0)),
         ("ElektRail", "rail.x", Bound::Real(0.0)),
         ("ElektRail", "rail.z", Bound::Real(5.0)),
         ("ElektRail", "wind.origin_height", Bound::Real(6.0)),
         ("UavApproach", "wind.origin_height", Bound::Real(6.0)),
-        ("UavApproach", "seed", Bound::Integer(4)),
+        ("UavApproach", "seed", Bound::Integer(6)),
     ];
     let cases = [
         (
@@ -259,9 +260,9 @@ fn the_ssd_system_is_the_landing_at_1_and_20_ms() {
             the_landing(2.5, PlatformPreset::SemiSub, (20.0, 15.0), SEED as u64),
         ),
         (
-            "barge Hs 4, seed 4",
+            "barge Hs 4, seed 6",
             failing,
-            the_landing(4.0, PlatformPreset::Barge, (0.0, 5.0), 4),
+            the_landing(4.0, PlatformPreset::Barge, (0.0, 5.0), 6),
         ),
     ];
     let mut failed = 0;

@@ -84,7 +84,7 @@ fn integer_starts(p: &Params) -> Vec<(&'static str, Value)> {
     ]
 }
 
-/// The FMU, stepped with the landing's own steps (0.04 s on the approach,
+/// The FMU, stepped with the landing's own steps (0.08 s on the approach,
 /// 0.02 s once the release is planned), reproduces the aircraft of
 /// `elektrail_offshore::land_with_trace` bit for bit until the window opens
 /// (after that the landing judges and captures it), for calm air and a

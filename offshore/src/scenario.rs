@@ -65,7 +65,12 @@ impl Default for TetherAnchor {
 #[serde(default, deny_unknown_fields)]
 pub struct Coupling {
     /// Aircraft step on the approach until the release is planned (≥ 2 s
-    /// before the predicted window) [s].
+    /// before the predicted window) [s]. Default 0.08 s (assumed, from a
+    /// convergence study against 5 ms / 10 ms aircraft steps: 20 000 seeds
+    /// of the windy turbulent semi-sub and barge Hs 4 m, 2000 of four
+    /// scenarios, the default campaign: successes and the deciding margins'
+    /// means as at 0.04 s, the campaign nearer 5 ms's; docs/offshore-landing.md,
+    /// "Speed", sessions 6 and 7; 0.04 s until 24 Dec 2026).
     pub dt_approach_s: f64,
     /// Aircraft/coupling step from the release planning on, outside the window [s].
     pub dt_s: f64,
@@ -96,7 +101,7 @@ pub struct Coupling {
 impl Default for Coupling {
     fn default() -> Self {
         Self {
-            dt_approach_s: 0.04,
+            dt_approach_s: 0.08,
             dt_s: 0.02,
             dt_window_s: 0.005,
             dt_rail_s: 0.05,
@@ -1024,9 +1029,11 @@ mod tests {
         assert!(field_of(i.validate().unwrap_err()).starts_with("sea.synthesis.n_components"));
         // ... the same at 120 s (2.4e9, 2.7 s) and every coupling the code uses pass
         i.coupling.t_max_s = 120.0;
+        // the rail's 0.05 s over STOP_SPAN_S and the approach's 0.08 s the
+        // rest (dt_rail_s is the finer), 200 planned, 250 fine
         assert_eq!(
             i.coupling.landing_steps(0.2).total(),
-            3000.0 + 200.0 + 250.0
+            400.0 + 1250.0 + 200.0 + 250.0
         );
         i.validate().unwrap();
         for c in [Coupling::default(), Coupling::reference()] {
@@ -1160,7 +1167,8 @@ mod tests {
     /// Harden (issue 13 leftovers): the step bound counts what the schedule
     /// does. Fine window steps of 1e-4 s at t_max_s 120 s were refused
     /// (120 s / 1e-4 s = 1.2e6 > 1e6) though the window lasts 0.2 s: now
-    /// 3000 approach/rail + 200 planned + 12 500 fine steps. A take-off with
+    /// 400 rail (0.05 s over STOP_SPAN_S), 1250 approach (0.08 s the rest),
+    /// 200 planned and 12 500 fine steps. A take-off with
     /// fine window steps likewise (its loop steps 10 ms on the rail). The
     /// message names each kind of step, its step and span, and the total.
     #[test]
@@ -1170,7 +1178,7 @@ mod tests {
             ..Coupling::default()
         };
         let b = c.landing_steps(0.2);
-        assert_eq!(b.total(), 3000.0 + 200.0 + 12_500.0);
+        assert_eq!(b.total(), 400.0 + 1250.0 + 200.0 + 12_500.0);
         LandingInputs {
             sea: Some(barge_parametric()),
             coupling: c,
@@ -1251,7 +1259,7 @@ mod tests {
         };
         let b = c.landing_steps(0.2);
         let rail = (STOP_SPAN_S / 1e-4).ceil();
-        let approach = ((120.0 - STOP_SPAN_S) / 0.04).ceil();
+        let approach = ((120.0 - STOP_SPAN_S) / c.dt_approach_s).ceil();
         let window = ((1e-4 + 0.2 + FINE_SPAN_MARGIN_S) / 0.005).ceil();
         assert_eq!(
             b.total(),

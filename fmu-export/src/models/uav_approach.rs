@@ -116,7 +116,7 @@ static VARIABLES: &[Variable] = &[
     Variable::boolean("wind.turbulence", vr::TURBULENCE).parameter().start_boolean(false).description("Dryden turbulence (MIL-HDBK-1797 low altitude), as elektrail land --turbulence"),
     Variable::real("wind.sigma_w", vr::SIGMA_W).parameter().start_real(0.0).unit("m/s").min(0.0).max(10.0).description("Vertical turbulence intensity sigma_w, 0 ... 10 m/s; 0 = 0.1 W20 (the MIL-HDBK-1797 rule, elektrail land without --sigma-w)"),
     Variable::real("wind.origin_height", vr::ORIGIN_HEIGHT).parameter().start_real(10.0).unit("m").min(0.5).max(200.0).description("Height of frame A's origin (the mean interface point) above the ground or sea, 0.5 ... 200 m, for the shear profile and the Dryden scales: 10 m on fixed ground (elektrail land without a sea); with a sea set rail.z + interface height (15 + 1 m by default), as the landing does"),
-    Variable::real("solver.dt_max", vr::DT_MAX).parameter().start_real(0.04).unit("s").min(1e-4).max(0.1).description("The aircraft's step on the approach, 1e-4 ... 0.1 s (the landing's coupling.dt_approach_s, 0.04 s): the aircraft steps on the landing's own grid (elektrail_offshore::Coupling::step_at with the landing.* inputs; 0.02 s once planned, 0.005 s in the window, 0.05 s after it), independent of the communication step; outputs between grid points are interpolated"),
+    Variable::real("solver.dt_max", vr::DT_MAX).parameter().start_real(0.08).unit("s").min(1e-4).max(0.1).description("The aircraft's step on the approach, 1e-4 ... 0.1 s (the landing's coupling.dt_approach_s, 0.08 s): the aircraft steps on the landing's own grid (elektrail_offshore::Coupling::step_at with the landing.* inputs; 0.02 s once planned, 0.005 s in the window, 0.05 s after it), independent of the communication step; outputs between grid points are interpolated"),
     Variable::real("approach.dispersion.x", vr::DISP_X).parameter().start_real(5.0).unit("m").min(0.0).max(250.0).description("sigma of the initial along-track offset, 0 ... 250 m (LandingInputs approach.dispersion.x_m; landing default 5 m, assumed)"),
     Variable::real("approach.dispersion.y", vr::DISP_Y).parameter().start_real(2.0).unit("m").min(0.0).max(25.0).description("sigma of the initial cross-track offset, 0 ... 25 m (approach.dispersion.y_m; default 2 m, assumed)"),
     Variable::real("approach.dispersion.z", vr::DISP_Z).parameter().start_real(1.0).unit("m").min(0.0).max(12.5).description("sigma of the initial height offset, 0 ... 12.5 m (approach.dispersion.z_m; default 1 m, assumed)"),
@@ -193,7 +193,7 @@ impl Default for Params {
             turbulence: false,
             sigma_w_m_s: 0.0,
             origin_height_m: 10.0,
-            dt_max_s: 0.04,
+            dt_max_s: 0.08,
             dispersion: LandingInputs::default().approach.dispersion,
             nav: LandingInputs::default().nav,
         }
@@ -572,7 +572,7 @@ impl CoSimModel for UavApproach {
 
     /// The reference experiment: the calm default approach from 200 m, 10 s
     /// (past the capture point: the aircraft flies on without a carriage) at
-    /// the landing's 0.04 s approach step (no schedule connected: the
+    /// the landing's 0.08 s approach step (no schedule connected: the
     /// approach grid throughout); the aircraft's steps are the landing's
     /// grid, so no tolerance applies.
     fn default_experiment() -> Option<crate::xml::DefaultExperiment> {
@@ -932,7 +932,7 @@ started and stepped by the functions <code>elektrail land</code> uses (elektrail
 landing direction, y to port, z up. Inputs: the tether force and the wave-off command, held over a step. Outputs: the true \
 state, the measured track (latest navigation sample, latency and noise included, extrapolated over its age) and the wind; \
 <code>wind.headwind</code> connects to ElektRail's <code>wind.headwind</code>. The aircraft steps on the landing's own grid \
-(<code>solver.dt_max</code> = the landing's 0.04 s approach step; 0.02 s once <code>landing.planned</code>, 0.005 s from \
+(<code>solver.dt_max</code> = the landing's 0.08 s approach step; 0.02 s once <code>landing.planned</code>, 0.005 s from \
 <code>landing.fine_from</code> to <code>landing.window_end</code>, 0.05 s after it: connect these from ElektRail's outputs of \
 the same names), whatever the communication step; between grid points the outputs are interpolated. Outputs have no direct feedthrough. \
 <code>approach.dispersion.*</code> (initial-dispersion sigmas) and <code>nav.*</code> parameters (sensor noise, latency, rate) \
@@ -940,13 +940,13 @@ are the landing's <code>LandingInputs</code> fields with their defaults (all ass
 
 /// Reference experiment (`UavApproach_ref.csv`): the default approach from
 /// 200 m in still air (seed 11, dispersion and navigation noise on), 10 s at
-/// 0.04 s.
+/// 0.08 s (the approach step).
 pub fn reference() -> crate::harness::Experiment {
     use crate::harness::{Experiment, InputTable};
     Experiment {
         start_time: 0.0,
         stop_time: 10.0,
-        step_size: 0.04,
+        step_size: 0.08,
         rel_tolerance: 1e-6,
         start_values: vec![],
         inputs: InputTable {
