@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Compare two runs of `--example seed_records` (the same case and seeds):
-success counts and the two-proportion z, first-failure counts, margin means
-(with standard errors) over the seeds captured by each run, and the per-seed
+success counts with the two-proportion z and the paired McNemar z,
+first-failure counts, margin means (with standard errors) over the seeds captured by each run, and the per-seed
 differences: result flips and max |delta| of every quantity where both
 captured at the same instant.
 
@@ -24,6 +24,11 @@ sa, sb = sum(r["success"] for r in a), sum(r["success"] for r in b)
 p = (sa + sb) / (2 * n)
 z = (sb - sa) / n / math.sqrt(2 * p * (1 - p) / n) if 0 < p < 1 else 0.0
 print(f"seeds {n}: successes {sa} -> {sb}, z {z:+.2f}")
+# paired seeds: McNemar's z on the discordant pairs
+lost = sum(1 for r, s in zip(a, b) if r["success"] and not s["success"])
+gained = sum(1 for r, s in zip(a, b) if s["success"] and not r["success"])
+zm = (gained - lost) / math.sqrt(gained + lost) if gained + lost else 0.0
+print(f"paired: {lost} seeds succeed only before, {gained} only after, McNemar z {zm:+.2f}")
 fa = Counter(r["first_failed"] for r in a if not r["success"])
 fb = Counter(r["first_failed"] for r in b if not r["success"])
 print("first failures:", {k: (fa.get(k, 0), fb.get(k, 0)) for k in sorted(set(fa) | set(fb))})
