@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ElektRail"
-  guid="{097e1234-a823-532c-81d7-99f5aeec1b59}"
+  guid="{a1188bcc-a713-de1b-c1b9-fef312c5118f}"
   description="ElektRail carriage with bungee launch-and-landing boosters (Mueller et al., Energies 2022, 15, 2502): one landing or take-off on the rail, phases switched at events located inside each step"
   version="0.1.0"
   generationTool="elektrail-fmu 0.1.0"
@@ -85,12 +85,12 @@
       <Real unit="kg" min="1" max="10000" start="40"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="A_c" valueReference="4" description="Cross-sectional area of the carriage (Table 5), &gt;= 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" min="0" start="1.53"/>
+    <ScalarVariable name="A_c" valueReference="4" description="Cross-sectional area of the carriage (Table 5), 0 ... 1e3 (upper bound assumed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="0" max="1000" start="1.53"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="A_uav" valueReference="5" description="Aerodynamic surface of the wing (Table 5), &gt;= 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" min="0" start="14.4"/>
+    <ScalarVariable name="A_uav" valueReference="5" description="Aerodynamic surface of the wing (Table 5), 0 ... 1e3 (upper bound assumed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="0" max="1000" start="14.4"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="C_d_c" valueReference="6" description="Drag coefficient of the carriage (Table 5), 0 ... 10" causality="parameter" variability="fixed" initial="exact">
@@ -169,12 +169,12 @@
       <Real unit="s" min="0" max="60" start="0.2"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="a_max_uav" valueReference="25" description="UAV acceleration limit for limits.exceeded, 5 g (section 2.2), &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="2.2250738585072014e-308" start="49.05"/>
+    <ScalarVariable name="a_max_uav" valueReference="25" description="UAV acceleration limit for limits.exceeded, 5 g (section 2.2), &gt; 0, &lt;= 1e3 (upper bound assumed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="2.2250738585072014e-308" max="1000" start="49.05"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="a_max_carriage" valueReference="26" description="Carriage acceleration limit for limits.exceeded without UAV, 10 g (section 2.2), &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="2.2250738585072014e-308" start="98.1"/>
+    <ScalarVariable name="a_max_carriage" valueReference="26" description="Carriage acceleration limit for limits.exceeded without UAV, 10 g (section 2.2), &gt; 0, &lt;= 1e3 (upper bound assumed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="2.2250738585072014e-308" max="1000" start="98.1"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="e_max" valueReference="27" description="Largest cord elongation where the eq. 2 polynomials are trusted (assumed), &gt; 0, &lt;= 1, and &gt;= e_i (cross-parameter rule)" causality="parameter" variability="fixed" initial="exact">

@@ -197,6 +197,10 @@ fn invalid_parameters_fail_exit_initialization_naming_the_variable() {
             (vr::F_M, "F_m", 0.0, 1e5),
             (vr::THRUST, "'T'", 0.0, 1e5),
             (vr::F_BR, "F_br", 0.0, 1e5),
+            // session 7 (fix, item 4): the areas in [0, 1e3] m² and the
+            // acceleration limits <= 1e3 m/s² (assumed)
+            (vr::A_C, "A_c", 0.0, 1e3),
+            (vr::A_UAV, "A_uav", 0.0, 1e3),
         ] {
             let range = format!("outside [{}, {}]", lo, hi);
             for bad in [lo - 1e-3, hi * (1.0 + 1e-9)] {
@@ -243,9 +247,18 @@ fn invalid_parameters_fail_exit_initialization_naming_the_variable() {
             (vr::E_MAX, 1.5),
             (vr::E_I, 1.01),
             (vr::RTOL, 9e-13),
+            (vr::A_MAX_UAV, 1000.001),
+            (vr::A_MAX_C, 1000.001),
         ] {
             let s = slave(api);
             expect_err(&s, set_real(api, &s, r, x), &["outside ["]);
+        }
+        // the acceleration limits' upper bound 1e3 m/s² (assumed) is accepted
+        for r in [vr::A_MAX_UAV, vr::A_MAX_C] {
+            let s = slave(api);
+            assert_eq!(set_real(api, &s, r, 1e3), OK);
+            enter_init(api, &s);
+            assert_eq!(exit_init(api, &s), OK, "{:?}", s.sink.all());
         }
         // A user rail that leaves no room for the acceleration (x0 = 1 m).
         let s = slave(api);

@@ -207,6 +207,18 @@ pub const MASS_MAX_KG: f64 = 1e4;
 /// 4 kN motor (Table 4); at [`MASS_MIN_KG`] it is 10⁴ g, where the run still
 /// ends by its events (tests/invariants.rs).
 pub const FORCE_MAX_N: f64 = 1e5;
+/// Largest area accepted for A_c and A_uav [m²]. Assumed: the aircraft
+/// model's bound on its reference area (`aircraft.s_ref` ≤ 1e3 m²), 70× the
+/// AP3-like wing's 14.4 m² and 650× the carriage's 1.53 m² (Table 5), above
+/// an Airbus A380's wing (845 m²); every phase of the paper's system still
+/// runs at it, also on the lightest masses (tests/invariants.rs).
+pub const AREA_MAX_M2: f64 = 1e3;
+/// Largest acceleration limit accepted for a_max_uav and a_max_carriage
+/// [m/s²]. Assumed: ≈ 100 g, 20× the UAV's 5 g and 10× the carriage's 10 g
+/// (§2.2) and 10× the aircraft model's largest load factor
+/// (`aircraft.n_z_max` ≤ 10): a limit above it is no structural limit of a
+/// UAV or a carriage, only a switched-off criterion.
+pub const ACCEL_LIMIT_MAX_M_S2: f64 = 1e3;
 
 /// A parameter outside its allowed range.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -259,14 +271,14 @@ impl Parameters {
 
     /// Reject any value outside its physical or model-validity range.
     pub fn validate(&self) -> Result<(), ParamError> {
-        let inf = f64::INFINITY;
         // masses and forces: ranges assumed ([`MASS_MIN_KG`] etc.)
         let masses = "in [1, 1e4] kg (assumed)";
         check("m_uav", self.m_uav, MASS_MIN_KG, MASS_MAX_KG, false, masses)?;
         check("m_c", self.m_c, MASS_MIN_KG, MASS_MAX_KG, false, masses)?;
         check("m_bt", self.m_bt, MASS_MIN_KG, MASS_MAX_KG, false, masses)?;
-        check("a_c", self.a_c, 0.0, inf, false, ">= 0 m², finite")?;
-        check("a_uav", self.a_uav, 0.0, inf, false, ">= 0 m², finite")?;
+        let areas = "in [0, 1e3] m² (upper bound assumed)";
+        check("a_c", self.a_c, 0.0, AREA_MAX_M2, false, areas)?;
+        check("a_uav", self.a_uav, 0.0, AREA_MAX_M2, false, areas)?;
         check("c_d_c", self.c_d_c, 0.0, 10.0, false, "in [0, 10]")?;
         check("c_d_uav", self.c_d_uav, 0.0, 10.0, false, "in [0, 10]")?;
         check("c_l_uav", self.c_l_uav, 0.0, 10.0, false, "in [0, 10]")?;
@@ -310,21 +322,16 @@ impl Parameters {
         )?;
         check("v_sync", self.v_sync, 0.0, 200.0, true, "in (0, 200] m/s")?;
         check("t_sync", self.t_sync, 0.0, 60.0, false, "in [0, 60] s")?;
-        check(
-            "a_max_uav",
-            self.a_max_uav,
-            0.0,
-            inf,
-            true,
-            "> 0 m/s², finite",
-        )?;
+        let limits = "in (0, 1e3] m/s² (upper bound assumed)";
+        let a_max = ACCEL_LIMIT_MAX_M_S2;
+        check("a_max_uav", self.a_max_uav, 0.0, a_max, true, limits)?;
         check(
             "a_max_carriage",
             self.a_max_carriage,
             0.0,
-            inf,
+            a_max,
             true,
-            "> 0 m/s², finite",
+            limits,
         )?;
         if let MotorLaw::AccelLimit { fraction } = self.motor_law {
             check(

@@ -463,3 +463,84 @@ fn masses_and_forces_have_ranges_and_their_bounds_run() {
         }
     }
 }
+
+/// The areas A_c, A_uav in [0, 1e3] m² and the acceleration limits a_max_uav,
+/// a_max_carriage in (0, 1e3] m/s² (assumed; `AREA_MAX_M2`,
+/// `ACCEL_LIMIT_MAX_M_S2`): beyond them a named error; at them every phase of
+/// the paper's system runs (or ends by its named events), also with the
+/// largest area on the smallest masses.
+#[test]
+fn areas_and_acceleration_limits_have_ranges_and_their_bounds_run() {
+    use elektrail_model::params::{ACCEL_LIMIT_MAX_M_S2, AREA_MAX_M2, MASS_MIN_KG};
+    type Set = fn(&mut Parameters, f64);
+    let areas: [(&str, Set); 2] = [("a_c", |p, v| p.a_c = v), ("a_uav", |p, v| p.a_uav = v)];
+    let limits: [(&str, Set); 2] = [
+        ("a_max_uav", |p, v| p.a_max_uav = v),
+        ("a_max_carriage", |p, v| p.a_max_carriage = v),
+    ];
+    for (name, set) in areas {
+        for v in [-1e-300, 1.0001e3, 1e300, f64::INFINITY, f64::NAN] {
+            let mut p = Parameters::default();
+            set(&mut p, v);
+            let e = p.validate().unwrap_err();
+            assert_eq!(e.field, name);
+            assert!(
+                e.to_string().contains("[0, 1e3] m² (upper bound assumed)"),
+                "{e}"
+            );
+        }
+    }
+    for (name, set) in limits {
+        for v in [0.0, -1.0, 1.0001e3, 1e300, f64::INFINITY, f64::NAN] {
+            let mut p = Parameters::default();
+            set(&mut p, v);
+            let e = p.validate().unwrap_err();
+            assert_eq!(e.field, name);
+            assert!(
+                e.to_string()
+                    .contains("(0, 1e3] m/s² (upper bound assumed)"),
+                "{e}"
+            );
+        }
+    }
+    let phases = [
+        PaperPhase::LandingAcceleration,
+        PaperPhase::LandingDeceleration,
+        PaperPhase::TakeoffAcceleration,
+        PaperPhase::TakeoffDeceleration,
+    ];
+    let mut cases: Vec<(String, Parameters)> = Vec::new();
+    for (name, set) in areas {
+        for v in [0.0, AREA_MAX_M2] {
+            let mut p = Parameters::default();
+            set(&mut p, v);
+            cases.push((format!("{name} = {v}"), p.clone()));
+            if v > 0.0 {
+                let mut q = p.clone();
+                (q.m_uav, q.m_c, q.m_bt) = (MASS_MIN_KG, MASS_MIN_KG, MASS_MIN_KG);
+                cases.push((format!("{name} = {v}, all masses {MASS_MIN_KG}"), q));
+            }
+        }
+    }
+    let mut p = Parameters::default();
+    (p.a_c, p.a_uav) = (AREA_MAX_M2, AREA_MAX_M2);
+    cases.push(("both areas at the bound".into(), p));
+    for (name, set) in limits {
+        for v in [f64::MIN_POSITIVE, ACCEL_LIMIT_MAX_M_S2] {
+            let mut p = Parameters::default();
+            set(&mut p, v);
+            cases.push((format!("{name} = {v}"), p));
+        }
+    }
+    for (what, p) in &cases {
+        p.validate().unwrap();
+        for ph in phases {
+            match simulate_phase(p, ph, Tolerances::default()) {
+                Ok(_)
+                | Err(ModelError::TargetUnreachable { .. })
+                | Err(ModelError::CordLimit { .. }) => {}
+                Err(e) => panic!("{what}, {ph:?}: {e}"),
+            }
+        }
+    }
+}
