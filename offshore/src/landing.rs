@@ -284,7 +284,22 @@ pub(crate) fn fly<S: RigidMotionSource>(
         // the bound of the work whatever the schedule does (validate refuses
         // a coupling whose schedule asks for more: Coupling::landing_steps)
         if steps as f64 > crate::scenario::MAX_COUPLING_STEPS + 10.0 {
-            return Err(crate::scenario::too_many_steps(steps, t, ctl.step_size()));
+            let end = ctl.schedule().window_end_s;
+            let h = ctl.step_size();
+            if let (true, Some(r)) = (t > end + crate::scenario::STOP_SPAN_S, ctl.run()) {
+                // the rail after the window ran past its counted span
+                return Err(crate::scenario::steps_beyond_the_stop_span(
+                    "dt_rail_s",
+                    steps,
+                    t,
+                    h,
+                    "the window's end",
+                    t - end,
+                    crate::scenario::STOP_SPAN_S,
+                    (r.y[0], r.y[1]),
+                ));
+            }
+            return Err(crate::scenario::too_many_steps(steps, t, h));
         }
         let h = ctl.step_size();
         let t1 = t + h;

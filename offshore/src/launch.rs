@@ -286,6 +286,20 @@ fn simulate(
         // the bound of the work whatever the schedule does (validate refuses
         // a coupling that asks for more: Coupling::launch_steps)
         if steps as f64 > crate::scenario::MAX_COUPLING_STEPS + 10.0 {
+            let span = inp.climb_s.max(crate::scenario::STOP_SPAN_S);
+            if let Some(tr) = release.as_ref().map(|r| r.0).filter(|tr| t > tr + span) {
+                // the empty carriage ran past the flight's counted span
+                return Err(crate::scenario::steps_beyond_the_stop_span(
+                    "dt_s",
+                    steps,
+                    t,
+                    h,
+                    "the lift-off",
+                    t - tr,
+                    span,
+                    (run.y[0], run.y[1]),
+                ));
+            }
             return Err(crate::scenario::too_many_steps(steps, t, h));
         }
         let t1 = t + h;

@@ -273,8 +273,14 @@ pub const FINE_SPAN_MARGIN_S: f64 = 1.0;
 /// each of calm, barge Hs 2 and 4 m, semisub Hs 2 m (also with 8 m/s
 /// headwind and Dryden, and a 1000 m approach; with 3 and 5 m/s tailwind),
 /// spar Hs 3 m; fix, session 6). A landing whose carriage
-/// takes longer (a far x_br_i, a slow v_sync) at a fine `dt_rail_s` may
-/// meet the run-time guard ([`MAX_COUPLING_STEPS`], a named error).
+/// takes longer (a far x_br_i, a slow v_sync, weak cords and brake) is
+/// followed to its end all the same — the bound counts the work, it does not
+/// cut the landing —, and at a `dt_rail_s` fine enough for that to exceed
+/// [`MAX_COUPLING_STEPS`] the run-time guard stops it with a named error
+/// saying so (`coupling.dt_rail_s`: the steps, the time since the window,
+/// the carriage's position and speed; [`steps_beyond_the_stop_span`]). The
+/// take-off's empty carriage likewise after the lift-off, over the longer
+/// of `climb_s` and this span at `dt_s`.
 pub const STOP_SPAN_S: f64 = 20.0;
 
 /// One kind of step in a schedule's bound: `steps` = ⌈`span_s` / `dt_s`⌉.
@@ -414,6 +420,37 @@ pub(crate) fn too_many_steps(steps: usize, t: f64, h: f64) -> OffshoreError {
             Shown(h)
         ),
         "<= 1e6 steps (bound of the work: coarsen a step or shorten t_max_s)",
+    )
+}
+
+/// The run-time guard's error when the carriage is still moving beyond the
+/// span its steps were counted for ([`STOP_SPAN_S`]): `steps` steps at time
+/// `t` [s] with the step `h` [s] of the coupling field `field`, `since_s` [s]
+/// after `event` (the window's end, the lift-off), the carriage at `x_m` [m]
+/// moving at `v_m_s` [m/s], over a `span_s` [s] bound.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn steps_beyond_the_stop_span(
+    field: &str,
+    steps: usize,
+    t: f64,
+    h: f64,
+    event: &str,
+    since_s: f64,
+    span_s: f64,
+    (x_m, v_m_s): (f64, f64),
+) -> OffshoreError {
+    OffshoreError::input(
+        &format!("coupling.{field}"),
+        format!(
+            "{steps} steps at t = {} s (step {} s): the carriage still moving at x = {} m, v = {} m/s, {} s after {event}, beyond the {} s its steps were counted for (STOP_SPAN_S, assumed)",
+            Shown(t),
+            Shown(h),
+            Shown(x_m),
+            Shown(v_m_s),
+            Shown(since_s),
+            Shown(span_s)
+        ),
+        "<= 1e6 steps (bound of the work): a coarser step for this long a stop",
     )
 }
 

@@ -633,3 +633,62 @@ fn a_landing_out_of_time_fails_time_limit() {
     assert_eq!(rec.result, Outcome::Success);
     assert_eq!(rec.stop_x_m, done.stop_x_m);
 }
+
+/// STOP_SPAN_S (20 s, assumed) bounds the counted work, it does not cut the
+/// landing: with the waiting trolley 1000 m down the rail the carriage
+/// cruises ≈ 39 s after the window and is followed to its stop (the trace
+/// ends with it at rest, > 20 s after the window, also at 0.1 ms rail steps);
+/// at 30 µs rail steps that exceeds the 1e6-step guard, which names
+/// `coupling.dt_rail_s`, the time since the window and the carriage's state
+/// (was a `coupling.t_max_s` error saying neither).
+#[test]
+fn a_stop_longer_than_the_stop_span_is_followed_or_named() {
+    use elektrail_offshore::scenario::STOP_SPAN_S;
+    let mut inp = LandingInputs::calm_ideal();
+    inp.x_br_i = Some(1000.0);
+    inp.rail_length_m = Some(1000.0);
+    let (rec, trace) = land_with_trace(&inp, 1).unwrap();
+    let window_end = rec.window_start_s.unwrap() + rec.window_s;
+    let last = trace.last().unwrap();
+    assert!(
+        last.t_s - window_end > STOP_SPAN_S + 10.0,
+        "followed {} s after the window",
+        last.t_s - window_end
+    );
+    assert!(
+        last.carriage_v_m_s.abs() < 1e-6,
+        "at rest: {}",
+        last.carriage_v_m_s
+    );
+    assert!(rec.stop_x_m > 1000.0, "{}", rec.stop_x_m);
+    assert_ne!(rec.first_failed.as_deref(), Some("time_limit"));
+    // 0.1 ms rail steps: ≈ 4e5 steps, beyond the 2e5 of its counted span,
+    // within the guard: the same landing's end
+    let mut fine = inp.clone();
+    fine.coupling.dt_rail_s = 1e-4;
+    let r = land(&fine, 1).unwrap();
+    assert_eq!(r.first_failed, rec.first_failed);
+    assert!(
+        (r.stop_x_m - rec.stop_x_m).abs() < 0.5,
+        "{} vs {}",
+        r.stop_x_m,
+        rec.stop_x_m
+    );
+    // 30 µs: accepted (20 s counted), stopped by the guard with its reason
+    let mut finer = inp.clone();
+    finer.coupling.dt_rail_s = 3e-5;
+    let e = land(&finer, 1).unwrap_err();
+    let s = e.to_string();
+    assert!(
+        matches!(&e, OffshoreError::Input { field, .. } if field == "coupling.dt_rail_s"),
+        "{s}"
+    );
+    for w in [
+        "after the window's end",
+        "still moving at x = ",
+        "STOP_SPAN_S",
+        "(step 3e-5 s)",
+    ] {
+        assert!(s.contains(w), "{w:?} in {s}");
+    }
+}

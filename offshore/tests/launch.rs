@@ -127,3 +127,37 @@ fn the_climb_is_followed_for_climb_s_or_the_take_off_runs_out_of_time() {
     assert_eq!(rec.result, Outcome::Failed);
     assert_eq!(rec.first_failed.as_deref(), Some("time_limit"));
 }
+
+/// The take-off's empty carriage after the lift-off: counted over the longer
+/// of climb_s and STOP_SPAN_S at dt_s; with the trolley 1000 m down the rail
+/// at 30 µs steps it runs past that span into the 1e6-step guard, which
+/// names `coupling.dt_s`, the time since the lift-off and the carriage's
+/// state (was a `coupling.t_max_s` error saying neither); at the default
+/// steps the same take-off is followed until the carriage stops.
+#[test]
+fn an_empty_carriage_stop_longer_than_the_span_is_followed_or_named() {
+    let mut i = LaunchInputs::default();
+    i.x_br_i = Some(1000.0);
+    i.rail_length_m = Some(1000.0);
+    let (r, trace) = launch_with_trace(&i, 1).unwrap();
+    let last = trace.last().unwrap();
+    assert!(last.t_s - r.release_time_s.unwrap() > 30.0, "{}", last.t_s);
+    assert!(
+        last.carriage_v_m_s.abs() < 1e-6,
+        "at rest: {}",
+        last.carriage_v_m_s
+    );
+    assert!(r.stop_x_m > 1000.0, "{}", r.stop_x_m);
+    i.coupling.dt_s = 3e-5;
+    i.coupling.dt_window_s = 3e-5;
+    let e = launch(&i, 1).unwrap_err();
+    let s = e.to_string();
+    for w in [
+        "coupling.dt_s",
+        "after the lift-off",
+        "still moving at x = ",
+        "STOP_SPAN_S",
+    ] {
+        assert!(s.contains(w), "{w:?} in {s}");
+    }
+}
