@@ -262,6 +262,7 @@ impl Aircraft {
     /// `wind`, same velocity) the axes and γ_a are those computed then, and the
     /// forces too when α = ϑ − γ_a rounds back to the same α: the same numbers
     /// as computing them anew.
+    #[inline(always)]
     fn aero_axes(&self, wind: &Vector3<f64>) -> (AeroForces, Option<WindAxes>, (f64, f64)) {
         let bank = self.state.bank;
         let la = &self.last_air;
@@ -429,6 +430,7 @@ impl Aircraft {
 
     /// Recompute the derived fields (and ϑ = α + γ_a) from position, velocity,
     /// α, bank and thrust in air moving at `wind`.
+    #[inline(always)]
     fn refresh_derived(&mut self, wind: &Vector3<f64>) {
         let s = &self.state;
         // as AeroForces::at, keeping the axes
@@ -473,7 +475,7 @@ impl Aircraft {
 /// with α as the state: α̇ = (α_c − α)/τ_α − γ̇_a (ϑ̇ = (α_c − α)/τ_α), where
 /// γ̇_a = (a_z − (a·e_v) e_v,z)/(V cos γ_a) with the air held over the step.
 /// No trigonometry beyond the sin/cos of α and φ.
-#[inline]
+#[inline(always)]
 fn deriv(
     p: &AircraftParams,
     k: &Rates,
@@ -494,7 +496,7 @@ type Banked = (Vector3<f64>, Vector3<f64>);
 /// [`deriv`] with the wind axes of `y`'s air-relative velocity and the banked
 /// lift and thrust directions (e_l, e_x) at `y`'s α and bank given (`None`
 /// below [`AIRSPEED_MIN`]).
-#[inline]
+#[inline(always)]
 fn deriv_at(
     p: &AircraftParams,
     k: &Rates,

@@ -302,6 +302,7 @@ impl Guidance {
     /// The three commands at the current state; `cos_alpha` =
     /// `fmath::sin_cos(aero.frame.alpha).1` (the caller has it from the frame).
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     pub fn commands(
         &mut self,
         cfg: &AutopilotConfig,

@@ -217,6 +217,7 @@ impl NavSensor {
         Ok(())
     }
 
+    #[inline(always)]
     fn sample(&mut self, ts: f64, pos: Vector3<f64>, vel: Vector3<f64>, yaw: f64) {
         let c = &self.cfg;
         let g = &mut self.gauss;
@@ -239,6 +240,7 @@ impl NavSensor {
         });
     }
 
+    #[inline(always)]
     fn release(&mut self, t: f64) {
         while self.pending.front().is_some_and(|m| m.t_available <= t) {
             self.current = self.pending.pop_front();

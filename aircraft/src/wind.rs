@@ -339,7 +339,7 @@ impl Wind {
 
     /// The turbulence at grid position `x` = t/Δ, linear between samples,
     /// held beyond the kept ones.
-    #[inline]
+    #[inline(always)]
     fn at_grid(&self, x: f64) -> Vector3<f64> {
         let n = self.samples.len();
         let first = grid_f(self.k0);
@@ -378,6 +378,7 @@ impl Wind {
     /// The mean of [`Wind::turbulence_at`] over [t0, t1] [m/s] (exact for
     /// the piecewise-linear turbulence: the midpoint rule on each grid
     /// interval); the value at t0 when t1 ≤ t0.
+    #[inline(always)]
     pub fn turbulence_mean(&self, t0: f64, t1: f64) -> Vector3<f64> {
         if self.samples.is_empty() {
             return Vector3::zeros();
