@@ -157,6 +157,7 @@ impl NavSensor {
     /// The true state and yaw [rad] at time `t`; samples falling between the
     /// previous push and this one are interpolated linearly (yaw along the
     /// shorter arc) and get their noise now.
+    #[inline]
     pub fn push_with_yaw(
         &mut self,
         t: f64,

@@ -279,6 +279,7 @@ impl Wind {
     /// are drawn, each by the exact filter step over [`TURBULENCE_GRID_S`]
     /// at this airspeed and height (the scales follow the height above the
     /// sea, floored at `h_min_m`).
+    #[inline]
     pub fn advance_to(&mut self, t1: f64, airspeed: f64, z_m: f64) -> Result<(), AircraftError> {
         if !(t1 >= self.t && t1 - self.t <= 3600.0) {
             return Err(AircraftError::new(
@@ -441,6 +442,7 @@ impl Wind {
     /// The air velocity an aircraft at `pos` holds over a step [t, t1]
     /// (frame A) [m/s]: mean wind at `pos.z` + the turbulence's mean over
     /// the step ([`Wind::turbulence_mean`]) + the gust at `t`.
+    #[inline]
     pub fn velocity_over(&self, t: f64, t1: f64, pos: &Vector3<f64>) -> Vector3<f64> {
         let mut v = self.e_u * self.cfg.mean_speed(pos.z) + self.turbulence_mean(t, t1);
         if let Some(g) = &self.cfg.gust {
