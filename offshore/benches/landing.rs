@@ -28,7 +28,10 @@
 //! `--dump N` prints the records and time series (JSON) of seeds 0…N−1 of
 //! the four scenarios below and of two take-offs (fixed ground; barge Hs
 //! 2 m): `md5sum` of the output before and after a change shows whether the
-//! change is bit-identical.
+//! change is bit-identical. `--dump` and `--records` honour `--coupling SPEC`
+//! (landings and take-offs alike), so a bit-identity check at a coupling other
+//! than the default is possible (without `--coupling` the output is what it
+//! was before this option, so older builds' md5s still compare).
 //!
 //! `--compare A B [--seeds N]` (nothing else is run): the evidence for a
 //! numerical setting, two `Coupling`s given as `field=value,…` on top of
@@ -194,8 +197,14 @@ fn scenarios_and_barge_hs4() -> Vec<(&'static str, LandingInputs)> {
 }
 
 /// `--dump N`: records and traces as JSON lines.
-fn dump(n: u64, traces: bool) {
-    let sc = scenarios_and_barge_hs4();
+fn dump(n: u64, traces: bool, spec: Option<&str>) {
+    let coupling = spec.map(coupling_spec);
+    let mut sc = scenarios_and_barge_hs4();
+    if let Some(c) = coupling {
+        for (_, inp) in sc.iter_mut() {
+            inp.coupling = c;
+        }
+    }
     for (name, inp) in &sc {
         for s in 0..n {
             if !traces {
@@ -218,13 +227,18 @@ fn dump(n: u64, traces: bool) {
     if !traces {
         return;
     }
-    let launches = [
+    let mut launches = [
         elektrail_offshore::LaunchInputs::default(),
         elektrail_offshore::LaunchInputs {
             sea: Some(sea(2.0, PlatformPreset::Barge)),
             ..elektrail_offshore::LaunchInputs::default()
         },
     ];
+    if let Some(c) = coupling {
+        for inp in launches.iter_mut() {
+            inp.coupling = c;
+        }
+    }
     for (k, inp) in launches.iter().enumerate() {
         for s in 0..n.min(5) {
             let (r, t) = elektrail_offshore::launch_with_trace(inp, s).unwrap();
@@ -331,12 +345,13 @@ fn main() {
     };
     let n = value("--n").and_then(|v| v.parse().ok()).unwrap_or(N_TIME);
     let only = value("--only").unwrap_or_default();
+    let spec = value("--coupling");
     if let Some(n) = value("--dump").and_then(|v| v.parse::<u64>().ok()) {
-        dump(n, true);
+        dump(n, true, spec.as_deref());
         return;
     }
     if let Some(n) = value("--records").and_then(|v| v.parse::<u64>().ok()) {
-        dump(n, false);
+        dump(n, false, spec.as_deref());
         return;
     }
     if let Some(i) = args.iter().position(|a| a == "--compare") {
@@ -345,7 +360,6 @@ fn main() {
         compare(a, b, seeds, &only);
         return;
     }
-    let spec = value("--coupling");
     let sc: Vec<_> = scenarios()
         .into_iter()
         .filter(|s| s.0.contains(only.as_str()))
