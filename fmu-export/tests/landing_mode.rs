@@ -21,7 +21,11 @@ use coupling_tolerance::{
     deck_node_error, derived_tolerance, exact_deck, margins_of, sum, worst_ratio, Changes, SERIES,
 };
 
-use elektrail_fmu::models::elektrail_landing::{first_failed_code, MARGIN_KEYS};
+use elektrail_aircraft::AircraftState;
+use elektrail_fmu::models::elektrail::vr;
+use elektrail_fmu::models::elektrail_landing::{
+    first_failed_code, LandingFmuInputs, LandingMode, LandingOut, LandingParams, MARGIN_KEYS,
+};
 use elektrail_fmu::models::{self, ModelEntry};
 use elektrail_fmu::variables::VarType;
 use elektrail_offshore::criteria::margin;
@@ -76,6 +80,12 @@ impl Fmu {
             }
         }
     }
+    /// A Real by value reference.
+    fn get_vr(&mut self, vr: u32) -> f64 {
+        let mut x = [0.0];
+        self.inst.get_real(&[vr], &mut x).unwrap();
+        x[0]
+    }
     fn set(&mut self, n: &str, x: f64) {
         let (vr, ty) = self.vr(n);
         match ty {
@@ -102,6 +112,88 @@ struct Coupled {
     capture_time: f64,
     wave_off: bool,
     changes: Changes,
+    /// The FMU side's judged quantities (dx, dvx, sink rate, dz; a
+    /// `TraceRow`) at the probe instant `run_coupled` was given (land's
+    /// capture on the exact deck), from [`FmuTwin`]; `None` without a probe
+    /// or when the run ended before it.
+    probe: Option<TraceRow>,
+}
+
+/// ElektRail.fmu's landing mode in-process, fed at every communication
+/// point with the inputs the FMU holds (read back from the FMU by value
+/// reference, so whatever the master set): the same controller
+/// (`LandingMode`, the FMU's own state replay path), asserted to end with
+/// the FMU's outputs bit for bit. Its controller is what the FMU's is at
+/// every communication point, so a copy advanced over part of a
+/// communication step with the same held inputs is the FMU inside that
+/// step (`LandingController::advance_held` takes the landing's grid steps
+/// up to the step's end; a probe instant on the grid ends one of them), and
+/// its trace row there is what the FMU judged at that instant.
+struct FmuTwin {
+    mode: LandingMode,
+}
+
+impl FmuTwin {
+    fn new(er: &mut Fmu, rtol: f64) -> Self {
+        let mut mode = LandingMode {
+            params: LandingParams {
+                w20_m_s: er.get("wind.w20"),
+                from_rad: er.get("wind.from"),
+                origin_height_m: er.get("wind.origin_height"),
+                rail: [
+                    er.get("rail.x"),
+                    er.get("rail.y"),
+                    er.get("rail.z"),
+                    er.get("rail.heading"),
+                ],
+            },
+            ..LandingMode::default()
+        };
+        // ElektRail's parameters at their start values (eom_form 1)
+        let p = elektrail_model::Parameters {
+            eom_form: elektrail_model::EomForm::Consistent,
+            ..Default::default()
+        };
+        mode.start(&p, None, rtol).unwrap();
+        Self { mode }
+    }
+    /// The FMU's inputs now (what its next doStep holds) and its headwind.
+    fn read_inputs(er: &mut Fmu) -> (LandingFmuInputs, f64) {
+        let mut u = LandingFmuInputs::default();
+        for (i, x) in u.uav.iter_mut().enumerate() {
+            *x = er.get_vr(vr::UAV_X + i as u32);
+        }
+        for (i, x) in u.nav.iter_mut().enumerate() {
+            *x = er.get_vr(vr::NAV_X + i as u32);
+        }
+        for (i, x) in u.platform.iter_mut().enumerate() {
+            *x = er.get_vr(vr::PLATFORM + i as u32);
+        }
+        u.nav_valid = er.get("nav.valid") != 0.0;
+        (u, er.get("wind.headwind"))
+    }
+    /// The judged row at `t_probe` in (t, t + h], the FMU's inputs `u` held
+    /// from t (the step about to be taken), on a copy of the controller.
+    fn probe(&self, u: &LandingFmuInputs, headwind: f64, t: f64, t_probe: f64) -> Option<TraceRow> {
+        let mut c = self.mode.ctl.clone().expect("started");
+        let held = u.held(headwind, 0.0);
+        c.0.advance_held(t_probe - t, &held, &self.mode.params.wind())
+            .ok()?;
+        if (c.0.time() - t_probe).abs() > 1e-9 {
+            return None; // the landing ended before the probe instant
+        }
+        let a = held.aircraft;
+        let mut s = AircraftState::at(t_probe, a.pos + a.vel * (t_probe - t), a.vel);
+        (s.roll, s.pitch, s.yaw) = (a.roll, a.pitch, a.yaw);
+        Some(c.0.trace_row(&s))
+    }
+    fn step(&mut self, u: LandingFmuInputs, headwind: f64, t: f64, h: f64) {
+        self.mode.inputs = u;
+        self.mode.step(t, h, headwind, 0.0).unwrap();
+    }
+    fn out(&self) -> LandingOut {
+        self.mode.out()
+    }
 }
 
 fn barge(hs: f64) -> PlatformMotionConfig {
@@ -147,8 +239,9 @@ fn elektrail_inputs() -> Vec<(&'static str, Source)> {
 }
 
 /// UavApproach + ElektRail (operation 3) at communication step `h`, the
-/// platform's motion in-process (module docs), until landing.result > 0.
-fn run_coupled(inp: &LandingInputs, seed: u64, h: f64) -> Coupled {
+/// platform's motion in-process (module docs), until landing.result > 0;
+/// the FMU side's judged quantities at `t_probe` ([`Coupled::probe`]).
+fn run_coupled(inp: &LandingInputs, seed: u64, h: f64, t_probe: Option<f64>) -> Coupled {
     let sea = inp.sea.clone().expect("a sea");
     let mut cfg = sea.clone();
     cfg.synthesis.seed = Seeds::split(seed).sea;
@@ -168,6 +261,8 @@ fn run_coupled(inp: &LandingInputs, seed: u64, h: f64) -> Coupled {
     er.set("rail.z", sea.rail.z_m);
     er.set("rail.heading", sea.rail.axis_heading_rad);
     er.init();
+    let mut twin = FmuTwin::new(&mut er, inp.coupling.rtol);
+    let mut probe = None;
 
     let n_max = (30.0 / h).round() as u64;
     let mut changes = Changes::new(h);
@@ -198,8 +293,13 @@ fn run_coupled(inp: &LandingInputs, seed: u64, h: f64) -> Coupled {
             m.acc,
         );
         let next = (k + 1) as f64 * h;
+        let (u, headwind) = FmuTwin::read_inputs(&mut er);
+        if let Some(tp) = t_probe.filter(|&tp| tp > t + 1e-9 && tp <= next + 1e-9) {
+            probe = twin.probe(&u, headwind, t, tp);
+        }
         ua.inst.do_step(t, next - t, true).unwrap();
         er.inst.do_step(t, next - t, true).unwrap();
+        twin.step(u, headwind, t, next - t);
         if er.get("landing.result") != 0.0 {
             break;
         }
@@ -208,6 +308,27 @@ fn run_coupled(inp: &LandingInputs, seed: u64, h: f64) -> Coupled {
     for (m, c) in margins.iter_mut().zip(MARGIN_KEYS) {
         *m = er.get(&format!("landing.margin.{}", c.key()));
     }
+    // the twin is the FMU: the same outputs bit for bit
+    let o = twin.out();
+    assert_eq!(
+        (
+            o.result,
+            o.first_failed,
+            o.margins.map(f64::to_bits),
+            o.capture_time.to_bits(),
+            o.stop_x.to_bits(),
+            o.wave_off
+        ),
+        (
+            er.get("landing.result") as i32,
+            er.get("landing.first_failed") as i32,
+            margins.map(f64::to_bits),
+            er.get("landing.capture_time").to_bits(),
+            er.get("landing.stop_x").to_bits(),
+            er.get("wave_off") != 0.0
+        ),
+        "seed {seed} H {h}: the in-process controller does not replay the FMU"
+    );
     Coupled {
         h,
         result: er.get("landing.result") as i32,
@@ -217,6 +338,7 @@ fn run_coupled(inp: &LandingInputs, seed: u64, h: f64) -> Coupled {
         capture_time: er.get("landing.capture_time"),
         wave_off: er.get("wave_off") != 0.0,
         changes,
+        probe,
     }
 }
 
@@ -307,6 +429,9 @@ enum Comparison {
     /// criterion's margin of the earlier capturer is ≤ its tolerance, and to
     /// say something ≤ [`MAX_EDGE_BAND`]. `edge` is min_i m_i / band_i of
     /// that run, band_i = min(tol_i, [`MAX_EDGE_BAND`]) (≤ 1 asserted).
+    /// Both capturing, |Δt| ≤ [`capture_shift_bound`] (asserted in
+    /// [`check`]); the later run's side at the earlier instant is checked by
+    /// [`confirm_earlier_fmu_capture`] / [`confirm_earlier_land_capture`].
     CaptureMoved {
         earlier: String,
         edge: f64,
@@ -356,9 +481,36 @@ fn compare(a: &Side, b: &Side, tol: &[f64; 12]) -> Comparison {
     }
 }
 
+/// The largest |Δt_capture| the coupling can explain between a run at
+/// communication steps `hs` (one per side: a run against `land`, which has
+/// none, gives one) and the other side, judged on the window's grid
+/// `dt_window` [s]. Every term of the derived tolerance is the effect of
+/// inputs up to H old: (i) the judged aircraft is its state at the start of
+/// the communication step, velocity held (a delay of ≤ H), position
+/// extrapolated with it; (ii) a navigation sample reaches the actuators ≤ H
+/// late; (iii) the deck's acceleration is extrapolated over τ_e ≤ H. A
+/// criterion crossing 0 in one run thus crosses it in the other within the
+/// inputs' age, ≤ H (Σ H of both sides between two coupled runs), and a
+/// capture, the first grid point after every criterion has crossed, within
+/// that rounded up to the grid: ≤ Σ H + dt_window. A capture further apart
+/// is not an edge case of the coupling (review 8, F1: +0.2 m/s on uav.vz
+/// at H = 20 ms moved a capture by 105 ms and passed).
+fn capture_shift_bound(hs: &[f64], dt_window: f64) -> f64 {
+    hs.iter().sum::<f64>() + dt_window
+}
+
 /// The statements on a comparison (`what` names it in the messages): see
 /// [`Comparison`]. Returns whether the decisions differ (an edge case).
-fn check(what: &str, a: &Side, b: &Side, tol: &[f64; 12]) -> (bool, f64, &'static str) {
+///
+/// `dt_max` bounds |Δt_capture| where both capture at different instants
+/// (asserted): see [`capture_shift_bound`].
+fn check(
+    what: &str,
+    a: &Side,
+    b: &Side,
+    tol: &[f64; 12],
+    dt_max: f64,
+) -> (bool, f64, &'static str) {
     let flip = a.decision != b.decision;
     match compare(a, b, tol) {
         Comparison::Same { ratio, key } => {
@@ -397,6 +549,13 @@ fn check(what: &str, a: &Side, b: &Side, tol: &[f64; 12]) -> (bool, f64, &'stati
                 a.capture_time,
                 b.capture_time
             );
+            if let (Some(x), Some(y)) = (a.capture_time, b.capture_time) {
+                assert!(
+                    (x - y).abs() <= dt_max + 1e-9,
+                    "{what}: capture instants {x} vs {y} s are {:.4} s apart, more than the coupling can move a capture ({dt_max} s: the communication steps + one window step)",
+                    (x - y).abs()
+                );
+            }
             (true, 0.0, key)
         }
     }
@@ -408,6 +567,8 @@ fn check(what: &str, a: &Side, b: &Side, tol: &[f64; 12]) -> (bool, f64, &'stati
 fn a_decision_flip_is_accepted_only_at_a_criterion_edge() {
     use std::panic::{catch_unwind, AssertUnwindSafe};
     let tol = [0.01; 12];
+    // H = 20 ms, 5 ms window steps: a capture may move by ≤ 25 ms
+    let dt = capture_shift_bound(&[0.02], 0.005);
     let side = |decision, capture_time, margins| Side {
         name: "x",
         decision,
@@ -415,7 +576,7 @@ fn a_decision_flip_is_accepted_only_at_a_criterion_edge() {
         margins,
     };
     let fails =
-        |a: &Side, b: &Side| catch_unwind(AssertUnwindSafe(|| check("t", a, b, &tol))).is_err();
+        |a: &Side, b: &Side| catch_unwind(AssertUnwindSafe(|| check("t", a, b, &tol, dt))).is_err();
     let captured = side((1, 0, false), Some(7.7), [0.5; 12]);
     let mut m = [0.5; 12];
     m[3] = -0.2;
@@ -427,11 +588,16 @@ fn a_decision_flip_is_accepted_only_at_a_criterion_edge() {
     let mut m = [0.5; 12];
     m[3] = 0.004;
     let at_edge = side((1, 0, false), Some(7.7), m);
-    assert!(check("t", &at_edge, &waved_off, &tol).0);
+    assert!(check("t", &at_edge, &waved_off, &tol, dt).0);
     // a capture one step later is compared with the earlier one's margins
     let later = side((1, 0, false), Some(7.705), [0.5; 12]);
     assert!(fails(&captured, &later));
-    assert!(check("t", &at_edge, &later, &tol).0);
+    assert!(check("t", &at_edge, &later, &tol, dt).0);
+    // at an edge, but 100 ms apart: more than the coupling's inputs' age
+    // (review 8, F1)
+    let much_later = side((1, 0, false), Some(7.8), [0.5; 12]);
+    assert!(fails(&at_edge, &much_later));
+    assert!(fails(&much_later, &at_edge));
     // the same capture instant: margins within the tolerance; a flip only
     // where a margin straddles 0 within it
     let mut m = [0.5; 12];
@@ -440,9 +606,9 @@ fn a_decision_flip_is_accepted_only_at_a_criterion_edge() {
     let mut m = [0.5; 12];
     m[8] = 0.004;
     let stop_holds = side((1, 0, false), Some(7.7), m);
-    assert!(check("t", &stop_holds, &stop_fails, &tol).0);
+    assert!(check("t", &stop_holds, &stop_fails, &tol, dt).0);
     assert!(fails(&captured, &stop_fails));
-    assert!(!check("t", &captured, &captured, &tol).0);
+    assert!(!check("t", &captured, &captured, &tol, dt).0);
 
     // The tolerances the coupled test derives at H = 20 ms (barge Hs 2
     // seed 1: dx 0.25, dvx 1.2, sink 0.9, dz 0.3 margin units): a tolerance
@@ -454,8 +620,9 @@ fn a_decision_flip_is_accepted_only_at_a_criterion_edge() {
     tol20[2] = 1.2; // dvx
     tol20[3] = 0.9; // sink rate
     tol20[4] = 0.3; // dz
-    let fails20 =
-        |a: &Side, b: &Side| catch_unwind(AssertUnwindSafe(|| check("t", a, b, &tol20))).is_err();
+    let fails20 = |a: &Side, b: &Side| {
+        catch_unwind(AssertUnwindSafe(|| check("t", a, b, &tol20, dt))).is_err()
+    };
     // all margins 0.5 captured against a wave-off: must fail (0.5/1.2 ≤ 1
     // passed before the edge band)
     assert!(fails20(&captured, &waved_off));
@@ -468,14 +635,14 @@ fn a_decision_flip_is_accepted_only_at_a_criterion_edge() {
     let inside_tol = side((1, 0, false), Some(7.7), m);
     assert!(fails20(&inside_tol, &waved_off));
     assert!(fails20(&inside_tol, &later));
-    assert!(check("t", &at_edge, &waved_off, &tol20).0);
-    assert!(check("t", &at_edge, &later, &tol20).0);
+    assert!(check("t", &at_edge, &waved_off, &tol20, dt).0);
+    assert!(check("t", &at_edge, &later, &tol20, dt).0);
     // a margin whose 20 ms tolerance is small (dyaw 0.02): its band is its
     // tolerance (0.01 decides, 0.05 does not)
     let mut m = [0.5; 12];
     m[5] = 0.01;
     let yaw_edge = side((1, 0, false), Some(7.7), m);
-    assert!(check("t", &yaw_edge, &waved_off, &tol20).0);
+    assert!(check("t", &yaw_edge, &waved_off, &tol20, dt).0);
     m[5] = 0.05;
     let yaw_beyond = side((1, 0, false), Some(7.7), m);
     assert!(fails20(&yaw_beyond, &waved_off));
@@ -494,8 +661,8 @@ fn a_decision_flip_is_accepted_only_at_a_criterion_edge() {
     let sink_just_fails = side((2, 4, false), Some(7.7), m);
     m[3] = 0.05;
     let sink_just_holds = side((1, 0, false), Some(7.7), m);
-    assert!(check("t", &sink_just_holds, &sink_just_fails, &tol20).0);
-    assert!(check("t", &stop_holds, &stop_fails, &tol20).0);
+    assert!(check("t", &sink_just_holds, &sink_just_fails, &tol20, dt).0);
+    assert!(check("t", &stop_holds, &stop_fails, &tol20, dt).0);
 }
 
 /// Where the FMUs capture before `land` (on the exact deck), `land`'s own
@@ -554,13 +721,87 @@ fn confirm_earlier_fmu_capture(
             (m_fmu - m_land).abs(),
             tol[i]
         );
-        straddled |= m_land < 0.0 && m_fmu >= 0.0;
+        straddled |= straddles(m_fmu, m_land, tol[i]);
     }
     if at.iter().any(|(i, _)| MARGIN_KEYS[*i].key() == edge_key) {
         assert!(
             straddled,
-            "{what}: the FMUs capture at {} s at {edge_key}'s edge, but land's trace fails none of dx, dvx, sink rate, dz there",
+            "{what}: the FMUs capture at {} s at {edge_key}'s edge, but land's trace fails none of dx, dvx, sink rate, dz there within its edge band",
             c.capture_time
+        );
+    }
+    Some(straddled)
+}
+
+/// `held` ≥ 0 (the capturer's margin) and `failed` < 0 (the other run's at
+/// the same instant), both within the edge band min(tol, [`MAX_EDGE_BAND`])
+/// of 0: the flip the edge rule of a same-instant comparison accepts.
+fn straddles(held: f64, failed: f64, tol: f64) -> bool {
+    held >= 0.0 && failed < 0.0 && held <= band(tol) && -failed <= band(tol)
+}
+
+/// The FMU side's margins of dx, dvx, sink rate, dz at `land`'s capture
+/// instant ([`Coupled::probe`]), in `MARGIN_KEYS` order.
+fn probe_margins(c: &Coupled, exact: &LandingRecord) -> Option<[(usize, f64); 4]> {
+    let r = c.probe.as_ref()?;
+    let t = exact.inputs.tolerances;
+    Some([
+        (0, margin(r.dx_m, t.dx_m)),
+        (2, margin(r.dvx_m_s, t.dvx_m_s)),
+        (3, margin(r.sink_rate_m_s, t.sink_rate_m_s)),
+        (4, margin(r.dz_m, t.dz_m)),
+    ])
+}
+
+/// The mirror of [`confirm_earlier_fmu_capture`] (review 8, F1): where
+/// `land` (on the exact deck) captures before the FMUs (or they wave off),
+/// the FMU side's judged quantities at land's capture instant (the twin's
+/// probe, [`FmuTwin`]) must be within each criterion's derived tolerance of
+/// land's margins there, and the FMUs must fail some trace criterion (dx,
+/// dvx, sink rate, dz) there within its edge band while land holds it within
+/// the band (asserted when `edge_key`, the comparison's criterion at its
+/// edge, is one of these four; the others are not in the trace, their
+/// tolerances are small and the edge rule covers them). `None` when land did
+/// not capture first.
+fn confirm_earlier_land_capture(
+    what: &str,
+    c: &Coupled,
+    exact: &LandingRecord,
+    tol: &[f64; 12],
+    edge_key: &str,
+) -> Option<bool> {
+    let t_land = exact.capture_time_s?;
+    let fmu_later = c.wave_off || c.capture_time <= 0.0 || c.capture_time > t_land + 1e-9;
+    if !fmu_later {
+        return None;
+    }
+    let Some(at) = probe_margins(c, exact) else {
+        panic!("{what}: no FMU judgement at land's capture {t_land} s");
+    };
+    let want = margins_of(exact);
+    let mut straddled = false;
+    for (i, m_fmu) in at {
+        let m_land = want[i];
+        println!(
+            "{what}: the FMUs at land's capture {t_land:.4} s: {} margin {m_fmu:.4} (land {m_land:.4}, |Δ| {:.4}, derived tolerance {:.4}, edge band {:.4})",
+            MARGIN_KEYS[i].key(),
+            (m_fmu - m_land).abs(),
+            tol[i],
+            band(tol[i])
+        );
+        assert!(
+            (m_fmu - m_land).abs() <= tol[i],
+            "{what}: at land's capture {t_land} s the FMUs' {} differs from land's by {} (> its tolerance {})",
+            MARGIN_KEYS[i].key(),
+            (m_fmu - m_land).abs(),
+            tol[i]
+        );
+        straddled |= straddles(m_land, m_fmu, tol[i]);
+    }
+    if at.iter().any(|(i, _)| MARGIN_KEYS[*i].key() == edge_key) {
+        assert!(
+            straddled,
+            "{what}: land captures at {t_land} s at {edge_key}'s edge, but the FMUs fail none of dx, dvx, sink rate, dz there within its edge band"
         );
     }
     Some(straddled)
@@ -592,6 +833,7 @@ fn coupled_landing_mode_is_the_landing_at_1_and_20_ms() {
     let (mut worst_exact, mut worst_node) = ((0.0f64, ""), 0.0f64);
     let mut failed = 0;
     let mut edge_cases: Vec<String> = Vec::new();
+    let mut probes_checked = 0;
     for (name, inp, seeds) in &cases {
         for &seed in seeds {
             let rec = land(inp, seed).unwrap();
@@ -607,10 +849,11 @@ fn coupled_landing_mode_is_the_landing_at_1_and_20_ms() {
                 (rec.stop_x_m - exact.stop_x_m).abs()
             );
             failed += (rec.result == Outcome::Failed) as usize;
+            let dt_window = rec.inputs.coupling.dt_window_s;
             let want = margins_of(&rec);
             let runs: Vec<Coupled> = [0.001, 0.005, 0.02]
                 .into_iter()
-                .map(|h| run_coupled(inp, seed, h))
+                .map(|h| run_coupled(inp, seed, h, exact.capture_time_s))
                 .collect();
             let tols: Vec<[f64; 12]> = runs
                 .iter()
@@ -624,6 +867,7 @@ fn coupled_landing_mode_is_the_landing_at_1_and_20_ms() {
                     &Side::of_land(&exact),
                     &Side::of_coupled(c, "FMUs"),
                     tol,
+                    capture_shift_bound(&[h], dt_window),
                 );
                 if ratio > worst_exact.0 {
                     worst_exact = (ratio, key);
@@ -636,6 +880,28 @@ fn coupled_landing_mode_is_the_landing_at_1_and_20_ms() {
                     tol,
                     key,
                 );
+                confirm_earlier_land_capture(
+                    &format!("{name} seed {seed} H {h}"),
+                    c,
+                    &exact,
+                    tol,
+                    key,
+                );
+                // the probe is the FMU's judgement: where the FMUs capture at
+                // land's instant it is their capture's dx, dvx, sink, dz
+                if let (Some(at), Some(t_land)) = (probe_margins(c, &exact), exact.capture_time_s) {
+                    if !c.wave_off && (c.capture_time - t_land).abs() < 1e-9 {
+                        for (i, m) in at {
+                            assert!(
+                                (m - c.margins[i]).abs() <= 1e-9,
+                                "{name} seed {seed} H {h}: the probe's {} margin {m} is not the FMUs' {} at their capture",
+                                MARGIN_KEYS[i].key(),
+                                c.margins[i]
+                            );
+                        }
+                        probes_checked += 1;
+                    }
+                }
                 // against land's record: plus its deck-node error
                 let tol = &sum(tol, &node);
                 let dm = margin_diff(&c.margins, &want);
@@ -651,6 +917,7 @@ fn coupled_landing_mode_is_the_landing_at_1_and_20_ms() {
                     &Side::of_land(&rec),
                     &Side::of_coupled(c, "FMUs"),
                     tol,
+                    capture_shift_bound(&[h], dt_window),
                 );
                 if edge {
                     edge_cases.push(format!("{name} seed {seed} H {h}"));
@@ -668,6 +935,7 @@ fn coupled_landing_mode_is_the_landing_at_1_and_20_ms() {
                 &Side::of_coupled(a, "FMUs at 1 ms"),
                 &Side::of_coupled(b, "FMUs at 20 ms"),
                 &both,
+                capture_shift_bound(&[a.h, b.h], dt_window),
             );
             println!(
                 "{name} seed {seed}: 1 ms vs 20 ms max |Δ margin| {:.2e}, |Δ stop| {:.2e} m, worst |Δ|/tolerance {ratio:.3} ({key})",
@@ -683,6 +951,8 @@ fn coupled_landing_mode_is_the_landing_at_1_and_20_ms() {
         }
     }
     assert!(failed >= 1, "a failing landing among the cases");
+    assert!(probes_checked > 0, "the probe checked against a capture");
+    println!("{probes_checked} probes equal to the FMUs' capture margins");
     println!(
         "{} comparisons with different capture instants or decisions, each at a criterion's edge: {edge_cases:?}",
         edge_cases.len()
