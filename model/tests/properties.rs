@@ -7,7 +7,7 @@
 use std::time::{Duration, Instant};
 
 use elektrail_model::forces::Environment;
-use elektrail_model::params::B0_MIN;
+use elektrail_model::params::{B0_MIN, MASS_MAX_KG, MASS_MIN_KG};
 use elektrail_model::{Inputs, Operation, Parameters, Run, RunConfig, Tolerances};
 use proptest::prelude::*;
 
@@ -32,10 +32,13 @@ const GT0: f64 = f64::MIN_POSITIVE;
 
 fn parameters() -> impl Strategy<Value = Parameters> {
     let d = Parameters::default();
+    // the masses' validated range [1, 1e4] kg (session 6; drawn from "> 0"
+    // before, 3 in 4 parameter sets were rejected and the test ran out of
+    // proptest's 1024 global rejects in some runs)
     let masses = (
-        in_range(GT0, 1e4, d.m_uav),
-        in_range(GT0, 1e4, d.m_c),
-        in_range(GT0, 1e3, d.m_bt),
+        in_range(MASS_MIN_KG, MASS_MAX_KG, d.m_uav),
+        in_range(MASS_MIN_KG, MASS_MAX_KG, d.m_c),
+        in_range(MASS_MIN_KG, 1e3, d.m_bt),
     );
     let aero = (
         in_range(0.0, 10.0, d.a_c),

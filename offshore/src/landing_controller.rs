@@ -219,15 +219,20 @@ impl RigidMotionSource for ExtrapolatedMotion {
                 }
             }
         }
-        let tau = t - self.t0;
-        let m = &self.at_t0;
-        let mut out = *m;
-        for i in 0..6 {
-            out.disp[i] = m.disp[i] + tau * (m.vel[i] + 0.5 * tau * m.acc[i]);
-            out.vel[i] = m.vel[i] + tau * m.acc[i];
-        }
-        out
+        taylor2(&self.at_t0, t - self.t0)
     }
+}
+
+/// The rigid motion `m` extrapolated by `tau` [s] to second order:
+/// disp + vel τ + ½ acc τ², vel + acc τ, acc held (error O(jerk τ³) in
+/// displacement).
+fn taylor2(m: &RigidMotion, tau: f64) -> RigidMotion {
+    let mut out = *m;
+    for i in 0..6 {
+        out.disp[i] = m.disp[i] + tau * (m.vel[i] + 0.5 * tau * m.acc[i]);
+        out.vel[i] = m.vel[i] + tau * m.acc[i];
+    }
+    out
 }
 
 /// The air velocity field the controller needs [m/s, frame A]: the planner
@@ -395,6 +400,9 @@ struct GridStart {
     fine: bool,
     after_window: bool,
     attached: bool,
+    /// The carriage's run existed at the grid step's start (else `dk` is no
+    /// deck at a carriage: the release lies inside this grid step).
+    running: bool,
     dk: DeckPoint,
     ifs: InterfaceState,
     ifn: InterfaceNow,
@@ -860,6 +868,7 @@ impl<S: RigidMotionSource> LandingController<S> {
                 fine,
                 after_window,
                 attached,
+                running: self.run.is_some(),
                 dk,
                 ifs: *ifs,
                 ifn,
@@ -1038,8 +1047,31 @@ impl<S: RigidMotionSource> LandingController<S> {
         // grid step counts: in `land` it has happened by now) ---
         let released = self.run.is_some() || self.pending_release.is_some();
         if on_grid && released && !g0.attached && !g0.after_window {
-            let (dk, yaw_m, h) = (g0.dk, g0.yaw_m, hg);
-            if let Some((xm, vm)) = g0.meas {
+            // in the grid step that contains the release the actuators start
+            // at the release instant t0, from the deck at the carriage then
+            // (waiting at its start, at rest; the platform's motion at the
+            // grid start extrapolated to t0 to second order, as a master's
+            // motion inside a communication step is, so that ElektRail.fmu
+            // asks for no motion beyond its inputs) and the fix extrapolated
+            // to t0, over the rest of the grid step: not over the whole grid
+            // step against no deck (the grid start had no carriage), which
+            // gave the first step a command off by the deck's heave and so a
+            // lag of up to one grid step's rate-limited travel (the default
+            // schedule's step bias against 5 ms steps, review 7 F6;
+            // docs/offshore-landing.md "Numerics")
+            let (t_a, dk, meas) = if g0.running {
+                (t, g0.dk, g0.meas)
+            } else {
+                let t0 = self
+                    .pending_release
+                    .map_or(self.release_time.unwrap_or(t), |p| p.0)
+                    .clamp(t, t1g);
+                let (m, _) = plat.at(t, self.fg.x_start, 0.0);
+                let d = DeckPoint::at(&plat.geom, &taylor2(&m, t0 - t), self.fg.x_start, 0.0);
+                (t0, d, g0.meas.map(|(x, v)| (x + v * (t0 - t), v)))
+            };
+            let (yaw_m, h) = (g0.yaw_m, t1g - t_a);
+            if let (Some((xm, vm)), true) = (meas, h > 0.0) {
                 let ia = &self.inp.interface;
                 // position feedback + measured relative velocity feed-forward
                 ifs.lateral
@@ -1451,6 +1483,89 @@ fn row(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The default schedule's step bias (review 7 F6): in the grid step that
+    /// contains the release the actuators were stepped over the whole grid
+    /// step against a zero deck (no carriage at the grid's start), so their
+    /// first move depended on the grid step and ignored the deck's heave.
+    /// Now they start at the release instant from the deck at the waiting
+    /// carriage: their state after that step is the servo law stepped from
+    /// rest over [t_release, t1] against that deck, and moves at most
+    /// rate × (t1 − t_release), at 20 ms and at 5 ms grid steps.
+    #[test]
+    fn actuators_start_at_the_release_against_the_deck() {
+        let mut sea = wave_motion::PlatformMotionConfig::preset(
+            4.0,
+            8.0,
+            wave_motion::PlatformPreset::BargeParametric,
+            0,
+        )
+        .unwrap();
+        sea.rail.x_m = 0.0;
+        sea.rail.z_m = 5.0;
+        let mut checked = 0;
+        for dt_s in [0.02, 0.005] {
+            let mut inp = LandingInputs {
+                sea: Some(sea.clone()),
+                ..LandingInputs::default()
+            };
+            inp.coupling.dt_s = dt_s;
+            for seed in 0..8 {
+                let seeds = Seeds::split(seed);
+                let (mut ac, mut wind, mut nav) = crate::approach::start(&inp, &seeds).unwrap();
+                let mut ctl = LandingController::new(inp.clone(), seed, false).unwrap();
+                loop {
+                    let t = ctl.time();
+                    assert!(t < 60.0, "no release");
+                    let h = ctl.step_size();
+                    let fix = nav.measured(t).map(|m| NavFix::at(&m, t));
+                    let before = ctl.run.is_some();
+                    assert!(ctl.control(h, fix, &wind).unwrap());
+                    if !before && ctl.run.is_some() {
+                        let t0 = ctl.release_time.unwrap();
+                        let t1 = t + h;
+                        assert!(t0 >= t && t0 < t1, "{t} {t0} {t1}");
+                        let (xm, vm) = ctl.grid0.meas.unwrap();
+                        let xm = xm + vm * (t0 - t);
+                        let m = ctl.plat.at(t, ctl.fg.x_start, 0.0).0;
+                        let m = taylor2(&m, t0 - t);
+                        let d = DeckPoint::at(&ctl.plat.geom, &m, ctl.fg.x_start, 0.0);
+                        // the extrapolation is the deck at t0 within 1e-5 m
+                        let exact = ctl.plat.at(t0, ctl.fg.x_start, 0.0).1;
+                        assert!((d.pos[2] - exact.pos[2]).abs() < 1e-5, "{d:?} {exact:?}");
+                        assert!(d.pos[2].abs() > 1e-3, "the deck heaves at the rail");
+                        let ia = ctl.inp.interface;
+                        let cap = ctl.inp.approach.autopilot.capture_height;
+                        let mut v = crate::interface::AxisState::default();
+                        v.step_ff(
+                            &ia.vertical,
+                            xm.z - cap - d.pos[2],
+                            vm.z - d.vel[2],
+                            t1 - t0,
+                        );
+                        let mut l = crate::interface::AxisState::default();
+                        l.step_ff(&ia.lateral, xm.y - d.pos[1], vm.y - d.vel[1], t1 - t0);
+                        assert_eq!(ctl.ifs.vertical, v, "seed {seed} dt_s {dt_s}");
+                        assert_eq!(ctl.ifs.lateral, l, "seed {seed} dt_s {dt_s}");
+                        assert!(
+                            ctl.ifs.vertical.pos.abs()
+                                <= ia.vertical.rate * (t1 - t0) * (1.0 + 1e-12),
+                            "moved before the release"
+                        );
+                        checked += 1;
+                        break;
+                    }
+                    crate::approach::advance_aircraft(&mut ac, &mut wind, t, h, &Vector3::zeros())
+                        .unwrap();
+                    let s1 = ac.state();
+                    nav.push_with_yaw(t + h, &s1.pos, &s1.vel, s1.yaw).unwrap();
+                    let a = AircraftSample::from(ac.state());
+                    ctl.judge(Some(&a), Some(&a)).unwrap();
+                }
+            }
+        }
+        assert_eq!(checked, 16);
+    }
 
     /// Review 3, finding 5: a NaN, negative, zero, infinite or huge step and
     /// non-finite navigation fixes, aircraft states or held inputs are input
