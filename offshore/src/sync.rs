@@ -49,7 +49,8 @@ pub struct StrokePlan {
 }
 
 /// How long before the predicted release the stroke is re-planned with the
-/// deck-corrected target speed [s] (assumed; ≥ the 40 ms approach step).
+/// deck-corrected target speed [s] (assumed; ≥ the approach step: 0.08 s
+/// by default since 24 Dec 2026, at most 0.1 s by validation).
 pub const REPLAN_LEAD_S: f64 = 0.1;
 
 /// The predicted window start of a release plan, from the deck at planning
