@@ -124,6 +124,7 @@ impl OffshoreEvaluator {
         let base = LandingInputs {
             params: s.params.clone(),
             tolerances: s.tolerances,
+            coupling: s.coupling,
             ..LandingInputs::default()
         };
         let base_takeoff = LaunchInputs {

@@ -65,6 +65,8 @@ struct File {
     #[serde(default)]
     tolerances: Option<Spanned<toml::Table>>,
     #[serde(default)]
+    coupling: Option<Spanned<toml::Table>>,
+    #[serde(default)]
     sizing: Option<SizingFile>,
 }
 
@@ -193,6 +195,11 @@ pub struct Scenario {
     /// Capture tolerances (`[tolerances]`, any subset of the fields of
     /// `elektrail_offshore::Tolerances`; default: its defaults).
     pub tolerances: elektrail_offshore::Tolerances,
+    /// The landings' coupling steps and tolerances (`[coupling]`, any subset
+    /// of the fields of `elektrail_offshore::Coupling`; default: its
+    /// defaults). For convergence checks of a campaign against finer steps
+    /// (README, "What it does not do (yet)"); take-offs keep their own.
+    pub coupling: elektrail_offshore::Coupling,
     pub target_success: f64,
     /// Warnings raised while validating (e.g. renormalised probabilities).
     pub warnings: Vec<String>,
@@ -706,6 +713,25 @@ impl Scenario {
                 tol
             }
         };
+        let coupling = match &f.coupling {
+            None => elektrail_offshore::Coupling::default(),
+            Some(t) => {
+                let c: elektrail_offshore::Coupling =
+                    toml::Value::Table(t.get_ref().clone()).try_into().map_err(
+                        |e: toml::de::Error| cx.err(t.span(), "coupling", e.message().to_string()),
+                    )?;
+                // the steps with the system's window and approach (the work bound)
+                elektrail_offshore::LandingInputs {
+                    params: params.clone(),
+                    tolerances,
+                    coupling: c,
+                    ..elektrail_offshore::LandingInputs::default()
+                }
+                .validate()
+                .map_err(|e| cx.err(t.span(), "coupling", e.to_string()))?;
+                c
+            }
+        };
         let target_success = match f.sizing.as_ref().and_then(|s| s.target_success.as_ref()) {
             None => 0.99,
             Some(t) => {
@@ -761,6 +787,7 @@ impl Scenario {
             sea,
             params,
             tolerances,
+            coupling,
             target_success,
             warnings,
         })
@@ -861,6 +888,39 @@ mod tests {
             .unwrap()
             .warnings
             .is_empty());
+    }
+
+    /// `[coupling]` sets the landings' steps (a convergence check of a
+    /// campaign); unknown fields and out-of-range steps are named.
+    #[test]
+    fn coupling_is_set_and_checked() {
+        let grid = "[grid]\nhs_m = [1]\ntp_s = [8]\n";
+        let s = Scenario::parse(
+            &format!("{BASE}{grid}[coupling]\ndt_approach_s = 0.005\ndt_s = 0.005\n"),
+            "s.toml",
+        )
+        .unwrap();
+        let c = elektrail_offshore::Coupling::default();
+        assert_eq!(
+            s.coupling,
+            elektrail_offshore::Coupling {
+                dt_approach_s: 0.005,
+                dt_s: 0.005,
+                ..c
+            }
+        );
+        assert_eq!(
+            Scenario::parse(&format!("{BASE}{grid}"), "s.toml")
+                .unwrap()
+                .coupling,
+            c
+        );
+        let e = err(&format!("{BASE}{grid}[coupling]\ndt_foo = 0.01\n"));
+        assert_eq!(e.field, "coupling", "{e}");
+        assert!(e.message.contains("dt_foo"), "{e}");
+        let e = err(&format!("{BASE}{grid}[coupling]\ndt_s = 0.5\n"));
+        assert_eq!((e.line, e.field.as_str()), (5, "coupling"), "{e}");
+        assert!(e.message.contains("coupling.dt_s"), "{e}");
     }
 
     #[test]
