@@ -5,8 +5,7 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-use super::record::Record;
-use super::results::Summary;
+use super::results::{MarginHistograms, Summary};
 use super::store::write_atomic;
 use crate::plot::PALETTE;
 
@@ -31,7 +30,7 @@ fn ramp(p: f64) -> RGBColor {
 }
 
 /// Draw figure `name` of the campaign into `path`.
-pub fn draw(name: &str, path: &Path, s: &Summary, recs: &[Record]) -> Res {
+pub fn draw(name: &str, path: &Path, s: &Summary, hist: &MarginHistograms) -> Res {
     let mut buf = String::new();
     {
         let (w, h) = (1100u32, 760u32);
@@ -40,7 +39,7 @@ pub fn draw(name: &str, path: &Path, s: &Summary, recs: &[Record]) -> Res {
         match name {
             "success_map.svg" => success_map(&root, s)?,
             "failure_modes.svg" => failure_modes(&root, s)?,
-            "margins.svg" => margins(&root, s, recs)?,
+            "margins.svg" => margins(&root, s, hist)?,
             "sizing.svg" => sizing(&root, s)?,
             _ => return Err(format!("plot: unknown figure {name}").into()),
         }
@@ -345,7 +344,7 @@ where
 fn margins<DB: DrawingBackend>(
     root: &DrawingArea<DB, plotters::coord::Shift>,
     s: &Summary,
-    recs: &[Record],
+    hist: &MarginHistograms,
 ) -> Res
 where
     DB::ErrorType: 'static,
@@ -356,17 +355,9 @@ where
     let k = s.criteria.len().max(1);
     let cols = k.min(4);
     let areas = root.split_evenly((k.div_ceil(cols), cols));
-    const NB: usize = 40;
+    const NB: usize = super::results::MARGIN_BINS;
     for (j, (area, crit)) in areas.iter().zip(&s.criteria).enumerate() {
-        let mut counts = [0u64; NB];
-        for r in recs {
-            let m = r.margins[j];
-            if m.is_nan() {
-                continue;
-            }
-            let b = (((m.clamp(-1.0, 0.9999) + 1.0) / 2.0) * NB as f64) as usize;
-            counts[b.min(NB - 1)] += 1;
-        }
+        let counts = hist.counts.get(j).copied().unwrap_or([0; NB]);
         let max = *counts.iter().max().unwrap_or(&1) as f64;
         let mut ch = ChartBuilder::on(area)
             .caption(crit, ("sans-serif", 13))

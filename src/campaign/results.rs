@@ -158,75 +158,186 @@ fn sizing(recs: &[&Record], target: f64, takeoff: bool) -> Sizing {
     }
 }
 
-/// Summarise the records of each condition.
-pub fn summarise(
+/// The summary of one condition from its records (all of them, in index order).
+fn summarise_condition(
+    scenario: &Scenario,
+    c: &super::Condition,
+    criteria: &[String],
+    recs: &[&Record],
+) -> ConditionSummary {
+    let n = recs.len() as u64;
+    let successes = recs.iter().filter(|r| r.success).count() as u64;
+    let mut first_failed: BTreeMap<String, u64> = criteria.iter().map(|c| (c.clone(), 0)).collect();
+    for r in recs {
+        if !r.success {
+            *first_failed.entry(r.first_failed.clone()).or_insert(0) += 1;
+        }
+    }
+    let mut v: Vec<f64> = Vec::with_capacity(recs.len());
+    let margins = criteria
+        .iter()
+        .enumerate()
+        .map(|(j, name)| {
+            v.clear();
+            v.extend(recs.iter().map(|r| r.margins[j]).filter(|m| !m.is_nan()));
+            v.sort_by(f64::total_cmp);
+            MarginStats {
+                criterion: name.clone(),
+                held: v.iter().filter(|&&m| m >= 0.0).count() as u64,
+                evaluated: v.len() as u64,
+                min: v.first().copied().unwrap_or(f64::NAN),
+                p01: percentile(&v, PERCENTILES[0].1),
+                p05: percentile(&v, PERCENTILES[1].1),
+                p50: percentile(&v, PERCENTILES[2].1),
+                p95: percentile(&v, PERCENTILES[3].1),
+            }
+        })
+        .collect();
+    ConditionSummary {
+        condition: c.id,
+        operation: c.operation.name().to_string(),
+        hs_m: c.hs_m,
+        tp_s: c.tp_s,
+        hs_bin_m: c.hs_bin_m,
+        tp_bin_s: c.tp_bin_s,
+        probability: c.probability,
+        n,
+        successes,
+        success: wilson(successes as f64, n as f64, Z95),
+        first_failed,
+        margins,
+        mean_u10_m_s: recs.iter().map(|r| r.u10_m_s).sum::<f64>() / n as f64,
+        validity_warnings: c
+            .validity
+            .iter()
+            .map(|f| format!("{}: {}", f.quantity, f.message))
+            .collect(),
+        sizing: sizing(
+            recs,
+            scenario.target_success,
+            c.operation == super::Operation::Takeoff,
+        ),
+    }
+}
+
+/// Bins of the pooled margin histograms (`margins.svg`) over [−1, 1].
+pub const MARGIN_BINS: usize = 40;
+
+/// Per criterion, the count of samples per margin bin over all samples
+/// (margins clipped to ±1; NaN not counted): what `margins.svg` draws,
+/// accumulated while the chunks are read so no sample is held.
+#[derive(Debug, Clone, Default)]
+pub struct MarginHistograms {
+    pub counts: Vec<[u64; MARGIN_BINS]>,
+}
+
+impl MarginHistograms {
+    pub fn new(n_criteria: usize) -> Self {
+        MarginHistograms {
+            counts: vec![[0; MARGIN_BINS]; n_criteria],
+        }
+    }
+    /// Count the margins of `r`.
+    pub fn add(&mut self, r: &Record) {
+        for (c, &m) in self.counts.iter_mut().zip(&r.margins) {
+            if m.is_nan() {
+                continue;
+            }
+            let b = (((m.clamp(-1.0, 0.9999) + 1.0) / 2.0) * MARGIN_BINS as f64) as usize;
+            c[b.min(MARGIN_BINS - 1)] += 1;
+        }
+    }
+}
+
+/// Summaries built while the records are read in index order (sample `i`
+/// is of condition `i / samples_per_condition`, [`Plan::condition_of`]).
+///
+/// Memory bound: one condition's records are held at a time, i.e.
+/// `samples_per_sea_state` × the size of a [`Record`] (≈ 0.3–0.4 KB with
+/// its strings and margins for the offshore evaluator's criteria), whatever
+/// the number of conditions; a condition's summary (its percentiles and
+/// sizing sort a copy of one column, 8 B per sample) and the histograms of
+/// `margins.svg` ([`MarginHistograms`], counted as the records pass) are
+/// all that is kept of it. `samples_per_sea_state` is at most
+/// [`MAX_SAMPLES_PER_CONDITION`](super::scenario::MAX_SAMPLES_PER_CONDITION).
+pub struct Summariser<'a> {
+    scenario: &'a Scenario,
+    plan: &'a Plan,
+    criteria: &'a [String],
+    conditions: Vec<ConditionSummary>,
+    current: Vec<Record>,
+    histograms: MarginHistograms,
+    samples: u64,
+}
+
+impl<'a> Summariser<'a> {
+    pub fn new(scenario: &'a Scenario, plan: &'a Plan, criteria: &'a [String]) -> Self {
+        Summariser {
+            scenario,
+            plan,
+            criteria,
+            conditions: Vec::with_capacity(plan.conditions.len()),
+            current: Vec::new(),
+            histograms: MarginHistograms::new(criteria.len()),
+            samples: 0,
+        }
+    }
+
+    /// Add the next record (index order: the caller checks the indices).
+    pub fn push(&mut self, r: Record) {
+        let per = self.plan.samples_per_condition as usize;
+        if self.current.capacity() == 0 {
+            self.current.reserve_exact(per);
+        }
+        self.histograms.add(&r);
+        self.samples += 1;
+        self.current.push(r);
+        if self.current.len() == per {
+            let ci = self.conditions.len();
+            let recs: Vec<&Record> = self.current.iter().collect();
+            let cs = summarise_condition(
+                self.scenario,
+                &self.plan.conditions[ci],
+                self.criteria,
+                &recs,
+            );
+            drop(recs);
+            self.conditions.push(cs);
+            self.current.clear();
+        }
+    }
+
+    /// The summary, after every record was pushed.
+    pub fn finish(self, meta: &Meta) -> Result<(Summary, MarginHistograms), CliError> {
+        if !self.current.is_empty() || self.conditions.len() != self.plan.conditions.len() {
+            return Err(format!(
+                "{} samples summarised, {} conditions × {} expected",
+                self.samples,
+                self.plan.conditions.len(),
+                self.plan.samples_per_condition
+            )
+            .into());
+        }
+        let s = summary_of(
+            self.scenario,
+            self.plan,
+            meta,
+            self.conditions,
+            self.samples,
+        )?;
+        Ok((s, self.histograms))
+    }
+}
+
+/// The summary of the condition summaries: operability and the references.
+fn summary_of(
     scenario: &Scenario,
     plan: &Plan,
     meta: &Meta,
-    records: &[Record],
+    conditions: Vec<ConditionSummary>,
+    samples: u64,
 ) -> Result<Summary, CliError> {
     let criteria = &meta.criteria;
-    let mut conditions = Vec::new();
-    let per = plan.samples_per_condition as usize;
-    for (ci, c) in plan.conditions.iter().enumerate() {
-        let recs: Vec<&Record> = records[ci * per..(ci + 1) * per].iter().collect();
-        let n = recs.len() as u64;
-        let successes = recs.iter().filter(|r| r.success).count() as u64;
-        let mut first_failed: BTreeMap<String, u64> =
-            criteria.iter().map(|c| (c.clone(), 0)).collect();
-        for r in &recs {
-            if !r.success {
-                *first_failed.entry(r.first_failed.clone()).or_insert(0) += 1;
-            }
-        }
-        let margins = criteria
-            .iter()
-            .enumerate()
-            .map(|(j, name)| {
-                let mut v: Vec<f64> = recs
-                    .iter()
-                    .map(|r| r.margins[j])
-                    .filter(|m| !m.is_nan())
-                    .collect();
-                v.sort_by(f64::total_cmp);
-                MarginStats {
-                    criterion: name.clone(),
-                    held: v.iter().filter(|&&m| m >= 0.0).count() as u64,
-                    evaluated: v.len() as u64,
-                    min: v.first().copied().unwrap_or(f64::NAN),
-                    p01: percentile(&v, PERCENTILES[0].1),
-                    p05: percentile(&v, PERCENTILES[1].1),
-                    p50: percentile(&v, PERCENTILES[2].1),
-                    p95: percentile(&v, PERCENTILES[3].1),
-                }
-            })
-            .collect();
-        conditions.push(ConditionSummary {
-            condition: c.id,
-            operation: c.operation.name().to_string(),
-            hs_m: c.hs_m,
-            tp_s: c.tp_s,
-            hs_bin_m: c.hs_bin_m,
-            tp_bin_s: c.tp_bin_s,
-            probability: c.probability,
-            n,
-            successes,
-            success: wilson(successes as f64, n as f64, Z95),
-            first_failed,
-            margins,
-            mean_u10_m_s: recs.iter().map(|r| r.u10_m_s).sum::<f64>() / n as f64,
-            validity_warnings: c
-                .validity
-                .iter()
-                .map(|f| format!("{}: {}", f.quantity, f.message))
-                .collect(),
-            sizing: sizing(
-                &recs,
-                scenario.target_success,
-                c.operation == super::Operation::Takeoff,
-            ),
-        });
-    }
     let mut operability = Vec::new();
     if plan.has_occurrence {
         for op in &scenario.operations {
@@ -264,7 +375,7 @@ pub fn summarise(
     Ok(Summary {
         scenario: scenario.name.clone(),
         criteria: criteria.clone(),
-        samples: records.len() as u64,
+        samples,
         conditions,
         operability,
         paper_rail_landing_m: PAPER_L_LANDING_M,
@@ -376,14 +487,18 @@ pub fn sizing_csv(s: &Summary) -> String {
     out
 }
 
-/// Read every chunk of the campaign in `dir`, in order, checking that each
-/// sample index appears exactly once; also returns samples.csv's text (the
-/// header, then the chunks' rows as written).
-pub fn read_records(dir: &Dir, meta: &Meta) -> Result<(Vec<Record>, String), CliError> {
+/// Read every chunk of the campaign in `dir`, in order, one chunk in memory
+/// at a time, checking that each sample index appears exactly once: each
+/// chunk's rows as written go to `rows` (samples.csv's body), each parsed
+/// record to `record`. Returns the number of samples.
+pub fn read_records(
+    dir: &Dir,
+    meta: &Meta,
+    mut rows: impl FnMut(&str) -> Result<(), CliError>,
+    mut record: impl FnMut(Record),
+) -> Result<u64, CliError> {
     let head = header(&meta.criteria);
-    let mut out = Vec::with_capacity(meta.n_samples as usize);
-    let mut samples = head.clone();
-    samples.push('\n');
+    let mut next: u64 = 0;
     for c in 0..meta.n_chunks {
         let p = dir.chunk(c);
         let text = std::fs::read_to_string(&p).map_err(|e| format!("{}: {e}", p.display()))?;
@@ -395,32 +510,28 @@ pub fn read_records(dir: &Dir, meta: &Meta) -> Result<(Vec<Record>, String), Cli
         if !body.is_empty() && !body.ends_with('\n') {
             return Err(format!("{}: last row not terminated", p.display()).into());
         }
-        samples.push_str(body);
         for (ln, l) in lines.enumerate() {
             let r = Record::parse(l, meta.criteria.len())
                 .map_err(|e| format!("{}:{}: {e}", p.display(), ln + 2))?;
-            if r.index != out.len() as u64 {
+            if r.index != next || next >= meta.n_samples {
                 return Err(format!(
                     "{}:{}: sample {} where {} was expected",
                     p.display(),
                     ln + 2,
                     r.index,
-                    out.len()
+                    next
                 )
                 .into());
             }
-            out.push(r);
+            next += 1;
+            record(r);
         }
+        rows(body)?;
     }
-    if out.len() as u64 != meta.n_samples {
-        return Err(format!(
-            "{} samples in the chunks, {} expected",
-            out.len(),
-            meta.n_samples
-        )
-        .into());
+    if next != meta.n_samples {
+        return Err(format!("{next} samples in the chunks, {} expected", meta.n_samples).into());
     }
-    Ok((out, samples))
+    Ok(next)
 }
 
 /// `manifest.json`: the result files with their sizes; written last.
@@ -441,27 +552,50 @@ pub fn finalise(dir: &Path) -> Result<Summary, CliError> {
     let scenario = Scenario::parse(&meta.scenario_toml, "campaign.json scenario")
         .map_err(|e| e.to_string())?;
     let plan = Plan::new(&scenario);
-    // samples.csv = the chunks' rows as written (every row was parsed and
-    // checked by read_records; rows are in Rust's shortest round-trip form,
-    // so formatting the parsed records again would give the same bytes)
-    let (records, samples) = read_records(&d, &meta)?;
-    let summary = summarise(&scenario, &plan, &meta, &records)?;
+    if meta.n_samples != plan.n_samples() || meta.n_conditions != plan.conditions.len() as u64 {
+        return Err(format!(
+            "{}: n_samples {} and n_conditions {} differ from its scenario's {} and {}",
+            d.meta().display(),
+            meta.n_samples,
+            meta.n_conditions,
+            plan.n_samples(),
+            plan.conditions.len()
+        )
+        .into());
+    }
+    // samples.csv = the header, then the chunks' rows as written (every row
+    // is parsed and checked by read_records; rows are in Rust's shortest
+    // round-trip form, so formatting the parsed records again would give the
+    // same bytes), streamed to its temporary file chunk by chunk; the
+    // summaries are accumulated one condition at a time.
+    let out = crate::output::OutputPath::parse("--out", &dir.join(RESULT_FILES[0]), &[])?;
+    let mut w = out.streaming()?;
+    let mut bytes: u64 = 0;
+    let mut put = |w: &mut crate::output::StreamingWriter, t: &str| {
+        use std::io::Write;
+        bytes += t.len() as u64;
+        w.write_all(t.as_bytes()).map_err(|e| out.io_error(e))
+    };
+    put(&mut w, &(header(&meta.criteria) + "\n"))?;
+    let mut acc = Summariser::new(&scenario, &plan, &meta.criteria);
+    read_records(&d, &meta, |rows| put(&mut w, rows), |r| acc.push(r))?;
+    let (summary, histograms) = acc.finish(&meta)?;
+    w.commit_now()?;
+    let mut listed = vec![(RESULT_FILES[0].to_string(), bytes)];
     let json = |v: &dyn erased::Ser| v.to_json();
-    let files: [(&str, Vec<u8>); 5] = [
-        ("samples.csv", samples.into_bytes()),
+    let files: [(&str, Vec<u8>); 4] = [
         ("summary.csv", summary_csv(&summary).into_bytes()),
         ("summary.json", json(&summary).into_bytes()),
         ("operability.json", json(&summary.operability).into_bytes()),
         ("sizing.csv", sizing_csv(&summary).into_bytes()),
     ];
-    let mut listed = Vec::new();
     for (name, bytes) in &files {
         write_atomic(&dir.join(name), bytes)?;
         listed.push((name.to_string(), bytes.len() as u64));
     }
     for name in &RESULT_FILES[5..] {
         let p = dir.join(name);
-        super::plots::draw(name, &p, &summary, &records)?;
+        super::plots::draw(name, &p, &summary, &histograms)?;
         listed.push((
             name.to_string(),
             std::fs::metadata(&p).map(|m| m.len()).unwrap_or(0),
