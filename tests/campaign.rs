@@ -226,6 +226,79 @@ fn interrupted_run_resumes_without_losing_or_double_counting() {
     assert!(e.message.contains("different campaign"), "{e}");
 }
 
+/// A different campaign run into a directory holding an unfinished run,
+/// without --resume, is refused (the earlier run's chunks kept), naming the
+/// directory, the run it holds and what to do; a finished run is replaced;
+/// a merge into an unfinished run of another campaign is refused too.
+#[test]
+fn an_unfinished_run_of_another_campaign_is_not_overwritten() {
+    let other = SCEN
+        .replace("name = \"synthetic\"", "name = \"other\"")
+        .replace("master_seed = 42", "master_seed = 5");
+    let part = tmp("part-other");
+    let r = run(
+        SCEN,
+        &Options {
+            stop_after_chunks: Some(2),
+            ..opts(&part)
+        },
+    );
+    assert!(!r.finished && r.computed == 100);
+    let chunks = |d: &Path| std::fs::read_dir(d.join("chunks")).unwrap().count();
+    let before = std::fs::read(part.join("campaign.json")).unwrap();
+    let s = Scenario::parse(&other, "other.toml").unwrap();
+    let e = campaign::run(&other, &s, &Synthetic { fail_on: None }, &opts(&part)).unwrap_err();
+    assert_eq!(e.exit, elektrail::cli::verdict::Exit::Usage, "{e}");
+    for want in [
+        part.display().to_string().as_str(),
+        "unfinished run of another campaign",
+        "scenario `synthetic`",
+        "2 of 8 chunks",
+        "another --out",
+        "remove the directory",
+    ] {
+        assert!(e.message.contains(want), "`{want}` not in: {e}");
+    }
+    assert_eq!(chunks(&part), 2, "the unfinished run's chunks are kept");
+    assert_eq!(std::fs::read(part.join("campaign.json")).unwrap(), before);
+    // --resume with the other scenario is refused the same way
+    let e = campaign::run(
+        &other,
+        &s,
+        &Synthetic { fail_on: None },
+        &Options {
+            resume: true,
+            ..opts(&part)
+        },
+    )
+    .unwrap_err();
+    assert_eq!(e.exit, elektrail::cli::verdict::Exit::Usage, "{e}");
+    assert!(e.message.contains("different campaign"), "{e}");
+    assert_eq!(chunks(&part), 2);
+    assert_eq!(std::fs::read(part.join("campaign.json")).unwrap(), before);
+    // a merge into it is refused as well
+    let src = tmp("merge-src");
+    run(&other, &opts(&src));
+    let e = campaign::merge(std::slice::from_ref(&src), &part).unwrap_err();
+    assert!(
+        e.message.contains("unfinished run of another campaign") && e.message.contains("2 of 8"),
+        "{e}"
+    );
+    assert_eq!(chunks(&part), 2);
+    // once finished (resumed), another campaign replaces it
+    let r = run(
+        SCEN,
+        &Options {
+            resume: true,
+            ..opts(&part)
+        },
+    );
+    assert!(r.finished);
+    let r = run(&other, &opts(&part));
+    assert!(r.finished && r.resumed == 0);
+    assert_eq!(results(&part), results(&src));
+}
+
 #[test]
 fn a_model_error_stops_the_campaign_naming_the_sample() {
     let d = tmp("err");

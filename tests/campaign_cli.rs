@@ -163,6 +163,31 @@ fn a_killed_campaign_resumes_without_losing_or_double_counting() {
     assert_eq!(results(&full), results(&d));
 }
 
+/// `--out` naming an existing regular file: a usage error (exit 2) naming
+/// it, the file untouched.
+#[test]
+fn out_naming_a_file_is_refused() {
+    let d = tmp("out-file");
+    std::fs::create_dir_all(&d).unwrap();
+    let f = d.join("results.txt");
+    std::fs::write(&f, "keep me\n").unwrap();
+    let o = bin()
+        .args(["campaign", TINY, "--quiet", "--out"])
+        .arg(&f)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains(&format!(
+            "--out {}: is a file, not a directory",
+            f.display()
+        )),
+        "{err}"
+    );
+    assert_eq!(std::fs::read_to_string(&f).unwrap(), "keep me\n");
+}
+
 #[test]
 fn bad_scenarios_are_named_by_file_line_and_field() {
     let d = tmp("bad");

@@ -120,11 +120,99 @@ pub fn meta_for(text: &str, plan: &Plan, eval: &dyn Evaluator, shard: Shard) -> 
     }
 }
 
+/// What an earlier run left in a campaign directory: chunks of its shard
+/// present (`done` of `mine`), and whether it finished (the results' or the
+/// shard's completion mark is there).
+struct Earlier {
+    done: u64,
+    mine: u64,
+    finished: bool,
+}
+
+fn earlier(dir: &Dir, old: &Meta) -> Earlier {
+    let shard = Shard {
+        k: old.shard_k.max(1),
+        n: old.shard_n.max(1),
+    };
+    let (mut done, mut mine) = (0, 0);
+    for c in (0..old.n_chunks).filter(|&c| shard.owns(c)) {
+        mine += 1;
+        done += dir.has_chunk(c) as u64;
+    }
+    let finished = dir.manifest().exists() || dir.shard_done(shard.k, shard.n).is_file();
+    Earlier {
+        done,
+        mine,
+        finished,
+    }
+}
+
+/// The scenario name in a campaign's meta (`?` when it does not parse).
+fn scenario_name(meta: &Meta) -> String {
+    Scenario::parse(&meta.scenario_toml, "campaign.json scenario")
+        .map(|s| format!("`{}`", s.name))
+        .unwrap_or_else(|_| "?".into())
+}
+
+/// Create the `--out` directory (and its `chunks/`): an existing file there
+/// is a usage error (exit 2), a directory that cannot be created an I/O
+/// error (exit 3).
+fn make_out_dir(dir: &Dir) -> Result<(), CliError> {
+    match std::fs::metadata(&dir.0) {
+        Ok(m) if !m.is_dir() => {
+            return Err(CliError::usage(format!(
+                "--out {}: is a file, not a directory; give a directory (created if missing)",
+                dir.0.display()
+            )))
+        }
+        _ => {}
+    }
+    std::fs::create_dir_all(dir.chunks()).map_err(|e| {
+        CliError::io(format!(
+            "--out {}: cannot create {}: {e}",
+            dir.0.display(),
+            dir.chunks().display()
+        ))
+    })
+}
+
+/// Refuse to overwrite the unfinished run `old` in `dir` (chunks present,
+/// neither results nor the shard's completion mark): with "pass --resume"
+/// when it is the campaign `meta` about to run, otherwise naming its
+/// scenario and progress and what to do.
+fn refuse_unfinished(dir: &Dir, old: &Meta, meta: Option<&Meta>) -> Result<(), CliError> {
+    let e = earlier(dir, old);
+    if e.finished || e.done == 0 {
+        return Ok(());
+    }
+    let (done, mine) = (e.done, e.mine);
+    let shard = if old.shard_n > 1 {
+        format!(", shard {}/{}", old.shard_k, old.shard_n)
+    } else {
+        String::new()
+    };
+    Err(if meta == Some(old) {
+        format!(
+            "{} holds an unfinished run of this campaign ({done} of {mine} chunks): pass --resume to continue it, or remove the directory",
+            dir.0.display()
+        )
+    } else {
+        format!(
+            "{} holds an unfinished run of another campaign (scenario {}{shard}: {done} of {mine} chunks done): refused, its chunks would be lost; use another --out, or remove the directory to discard that run",
+            dir.0.display(),
+            scenario_name(old)
+        )
+    }
+    .into())
+}
+
 /// Prepare `opts.out` for running `meta`: check or start it, remove what could
-/// look complete. Returns whether an earlier run's chunks are kept.
+/// look complete. An unfinished earlier run (chunks present, not finished)
+/// is never overwritten without `--resume`: of the same campaign it is
+/// refused with "pass --resume", of another campaign with "use another --out
+/// or remove the directory"; a finished run is replaced.
 fn prepare(dir: &Dir, meta: &Meta, resume: bool) -> Result<(), CliError> {
-    std::fs::create_dir_all(dir.chunks())
-        .map_err(|e| format!("cannot create {}: {e}", dir.chunks().display()))?;
+    make_out_dir(dir)?;
     match dir.read_meta()? {
         Some(old) if resume => {
             if old != *meta {
@@ -136,22 +224,7 @@ fn prepare(dir: &Dir, meta: &Meta, resume: bool) -> Result<(), CliError> {
             dir.clear(false)?;
         }
         Some(old) => {
-            let done = (0..old.n_chunks).filter(|&c| dir.has_chunk(c)).count() as u64;
-            let mine = (0..old.n_chunks)
-                .filter(|&c| {
-                    (Shard {
-                        k: old.shard_k,
-                        n: old.shard_n,
-                    })
-                    .owns(c)
-                })
-                .count() as u64;
-            if old == *meta && done < mine && !dir.manifest().exists() && done > 0 {
-                return Err(format!(
-                    "{} holds an unfinished run of this campaign ({done} of {mine} chunks): pass --resume to continue it, or remove the directory",
-                    dir.0.display()
-                ).into());
-            }
+            refuse_unfinished(dir, &old, Some(meta))?;
             dir.clear(true)?;
         }
         None => dir.clear(!resume)?,
@@ -384,8 +457,13 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<super::results::Summary, Cl
         ..metas[0].clone()
     };
     let od = Dir(out.to_path_buf());
-    std::fs::create_dir_all(od.chunks())
-        .map_err(|e| format!("cannot create {}: {e}", od.chunks().display()))?;
+    make_out_dir(&od)?;
+    // an unfinished run of another campaign there is not overwritten; one of
+    // this campaign (an interrupted merge) is: the merge writes its chunks again
+    match od.read_meta()? {
+        Some(old) if old != meta => refuse_unfinished(&od, &old, None)?,
+        _ => {}
+    }
     od.clear(true)?;
     let json = serde_json::to_string_pretty(&meta).map_err(|e| e.to_string())? + "\n";
     write_atomic(&od.meta(), json.as_bytes())?;
