@@ -68,6 +68,8 @@ def main():
     ap.add_argument("--work", default=None, help="directory for the shard outputs (default: OUT.shards)")
     ap.add_argument("--elektrail", default=None, help="path of the elektrail binary")
     a = ap.parse_args()
+    if a.shards is not None and a.shards < 1:
+        ap.error(f"--shards {a.shards}: must be >= 1 (omit it for 2 x workers)")
 
     from dask.distributed import Client, LocalCluster
 
@@ -86,9 +88,7 @@ def main():
         client = Client(cluster)
     try:
         n_workers = max(1, len(client.scheduler_info()["workers"]))
-        n = a.shards or 2 * n_workers
-        if n < 1:
-            sys.exit("error: --shards must be >= 1")
+        n = a.shards if a.shards is not None else 2 * n_workers
         print(f"{n} shards on {n_workers} dask workers ({a.scheduler or 'LocalCluster'})", flush=True)
         t0 = time.monotonic()
         futures = client.map(run_shard, [elektrail] * n, [scenario] * n, [str(work)] * n,

@@ -64,6 +64,9 @@ static HOLD: AtomicBool = AtomicBool::new(false);
 static STDOUT_CLAIMED: AtomicBool = AtomicBool::new(false);
 static STDOUT_OWNER: Mutex<Option<String>> = Mutex::new(None);
 static TEMP_COUNTER: AtomicU64 = AtomicU64::new(0);
+/// What the signal handler prints after its cleanup ([`set_interrupt_note`]).
+type Note = Box<dyn Fn() -> String + Send>;
+static INTERRUPT_NOTE: Mutex<Option<Note>> = Mutex::new(None);
 
 /// The temporary files not yet in place and the renames held for [`finish`].
 struct Pending {
@@ -119,12 +122,26 @@ pub fn install_signal_cleanup() {
         let mut p = pending();
         p.remove_all();
         eprintln!("interrupted: temporary output files removed");
+        if let Some(note) = INTERRUPT_NOTE
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .as_ref()
+        {
+            eprintln!("{}", note());
+        }
         std::process::exit(Exit::Interrupted.code());
     })
     .is_ok()
     {
         HOLD.store(true, Ordering::SeqCst);
     }
+}
+
+/// A line the signal handler prints (stderr) after its cleanup, computed
+/// when the signal arrives, e.g. the campaign's progress and how to resume
+/// it. `note` runs holding the handler's lock: it must not write outputs.
+pub fn set_interrupt_note(note: impl Fn() -> String + Send + 'static) {
+    *INTERRUPT_NOTE.lock().unwrap_or_else(|e| e.into_inner()) = Some(Box::new(note));
 }
 
 /// End the process with `code` [exit code]: the held outputs are renamed

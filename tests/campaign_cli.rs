@@ -161,6 +161,126 @@ fn a_killed_campaign_resumes_without_losing_or_double_counting() {
         .unwrap_or(0);
     assert_eq!(ran + resumed, 48, "{text}");
     assert_eq!(results(&full), results(&d));
+    // --resume of the finished run says so (no rate of nothing), and
+    // writes the same results again
+    let o = campaign(&d, &["--resume"]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains(&format!(
+            "nothing to run: {} already held this campaign complete (48 samples)",
+            d.display()
+        )) && !text.contains("ran 0"),
+        "{text}"
+    );
+    assert_eq!(results(&full), results(&d));
+}
+
+/// `TINY` with `from` replaced by `to`, written to `dir/name`.
+fn tiny_with(dir: &Path, name: &str, from: &str, to: &str) -> PathBuf {
+    let text = std::fs::read_to_string(TINY).unwrap();
+    assert!(text.contains(from), "{from}");
+    std::fs::create_dir_all(dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, text.replace(from, to)).unwrap();
+    p
+}
+
+/// Ctrl-C during a campaign: exit 130, and the message says how many
+/// samples are done (those in complete chunk files) and the command that
+/// continues it.
+#[test]
+fn an_interrupted_campaign_says_what_is_done_and_how_to_resume() {
+    let d = tmp("sigint");
+    let scen = tiny_with(
+        &d,
+        "long.toml",
+        "samples_per_sea_state = 24",
+        "samples_per_sea_state = 2000",
+    );
+    let out = d.join("out");
+    let child = bin()
+        .arg("campaign")
+        .arg(&scen)
+        .args(["--quiet", "--threads", "1", "--out"])
+        .arg(&out)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let t0 = std::time::Instant::now();
+    while !out.join("chunks/00000000.csv").exists() && t0.elapsed().as_secs() < 60 {
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    let st = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let o = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(130), "{err}");
+    let chunks = std::fs::read_dir(out.join("chunks"))
+        .unwrap()
+        .filter(|e| {
+            e.as_ref()
+                .unwrap()
+                .file_name()
+                .to_string_lossy()
+                .ends_with(".csv")
+        })
+        .count();
+    assert!(0 < chunks && chunks < 500, "{chunks} chunks");
+    for want in [
+        format!("interrupted: {} of 4000 samples done", 8 * chunks),
+        format!(
+            "continue with `elektrail campaign {} --out {} --resume`",
+            scen.display(),
+            out.display()
+        ),
+    ] {
+        assert!(err.contains(&want), "`{want}` not in: {err}");
+    }
+}
+
+/// Samples judged failed without a landing (the mean wind over
+/// `max_w20_m_s`) are not counted as landings run: the report says how
+/// many were not attempted, and `--json` counts them apart.
+#[test]
+fn samples_not_attempted_are_counted_apart_from_the_landings_run() {
+    let d = tmp("not-attempted");
+    let scen = tiny_with(
+        &d,
+        "calm-limit.toml",
+        "[wind]\n",
+        "[wind]\nmax_w20_m_s = 1.0\n",
+    );
+    let run = |extra: &[&str]| {
+        let o = bin()
+            .arg("campaign")
+            .arg(&scen)
+            .args(["--quiet", "--out"])
+            .arg(d.join("out"))
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        o
+    };
+    let text = String::from_utf8_lossy(&run(&[]).stdout).into_owned();
+    assert!(
+        text.contains("ran 0 landings (and 48 samples not attempted, counted as failed"),
+        "{text}"
+    );
+    let j: serde_json::Value = serde_json::from_slice(&run(&["--json"]).stdout).unwrap();
+    assert_eq!(
+        (
+            j["landings_run"].as_u64(),
+            j["samples_not_attempted"].as_u64()
+        ),
+        (Some(0), Some(48))
+    );
+    let csv = std::fs::read_to_string(d.join("out/samples.csv")).unwrap();
+    assert_eq!(csv.lines().filter(|l| l.contains(",w20_m_s,")).count(), 48);
 }
 
 /// `--out` naming an existing regular file: a usage error (exit 2) naming
@@ -326,6 +446,38 @@ fn dask_local_cluster_equals_the_single_run() {
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(text.contains("4 shards on 2 dask workers"), "{text}");
     assert_eq!(results(&single), results(&out));
+}
+
+/// examples/dask_campaign.py `--shards 0` is refused before any cluster is
+/// started (exit 2 naming the option); it used to mean the default, 2 ×
+/// workers. The check comes before dask is imported: any python3 runs it.
+#[test]
+fn dask_example_refuses_zero_shards() {
+    let py = std::env::var_os("ELEKTRAIL_PYTHON").unwrap_or_else(|| "python3".into());
+    let out = tmp("dask-zero");
+    let o = match Command::new(&py)
+        .arg(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/examples/dask_campaign.py"
+        ))
+        .args([TINY, "--shards", "0", "--out"])
+        .arg(&out)
+        .output()
+    {
+        Ok(o) => o,
+        Err(e) => {
+            assert!(
+                std::env::var_os("ELEKTRAIL_REQUIRE_FMPY").is_none(),
+                "{py:?}: {e}"
+            );
+            eprintln!("skipped: no {py:?} ({e})");
+            return;
+        }
+    };
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("--shards 0: must be >= 1"), "{err}");
+    assert!(!out.exists());
 }
 
 /// Item 8 through the command line: samples of the campaign re-run one by

@@ -107,4 +107,11 @@ pub trait Evaluator: Sync {
     /// Judge one sample. An `Err` is a model error (not a failed landing):
     /// it stops the campaign, naming the sample.
     fn evaluate(&self, condition: &Condition, sample: &Sample) -> Result<Outcome, String>;
+    /// Whether the landing (or take-off) of outcome `o` was attempted: false
+    /// for a sample judged failed without one (e.g. the wind over the
+    /// scenario's limit), which the campaign's report counts apart.
+    fn attempted(&self, o: &Outcome) -> bool {
+        let _ = o;
+        true
+    }
 }

@@ -271,18 +271,8 @@ impl OffshoreEvaluator {
             Operation::Takeoff => serde_json::to_value(self.takeoff_inputs(c, &s)?),
         }
         .map_err(|e| e.to_string())?;
-        let not_attempted = match self.evaluate(c, &s)? {
-            o if o.first_failed.as_deref() == Some(WIND_CRITERION)
-                || o.first_failed.as_deref().is_some_and(|f| {
-                    f == APPROACH_WIND
-                        || f.starts_with(APPROACH_REFUSED)
-                        || f.starts_with(TAKEOFF_REFUSED)
-                }) =>
-            {
-                o.first_failed
-            }
-            _ => None,
-        };
+        let o = self.evaluate(c, &s)?;
+        let not_attempted = (!self.attempted(&o)).then_some(o.first_failed).flatten();
         Ok(serde_json::json!({
             "operation": c.operation.name(),
             "index": index,
@@ -378,6 +368,17 @@ impl Evaluator for OffshoreEvaluator {
     }
     fn fixed_ground_stop_m(&self) -> Option<f64> {
         self.fixed_ground_stop_m
+    }
+    /// Not attempted: the mean wind over the limit ([`WIND_CRITERION`]) or a
+    /// sample the aircraft model refused ([`APPROACH_WIND`],
+    /// [`APPROACH_REFUSED`]`:FIELD`, [`TAKEOFF_REFUSED`]`:FIELD`).
+    fn attempted(&self, o: &Outcome) -> bool {
+        !o.first_failed.as_deref().is_some_and(|f| {
+            f == WIND_CRITERION
+                || f == APPROACH_WIND
+                || f.starts_with(APPROACH_REFUSED)
+                || f.starts_with(TAKEOFF_REFUSED)
+        })
     }
     fn evaluate(&self, c: &Condition, s: &Sample) -> Result<Outcome, String> {
         let wind_margin = (self.max_w20_m_s - s.w20_m_s.abs()) / self.max_w20_m_s;

@@ -878,7 +878,9 @@ pub fn json_report(
     };
     let extra = serde_json::json!({
         "scenario_source": label,
-        "landings_run": r.computed,
+        "landings_run": r.attempted(),
+        "samples_not_attempted": r.not_attempted,
+        "already_complete": r.already_complete,
         "resumed": r.resumed,
         "shard_samples": r.shard_samples,
         "wall_time_s": secs,

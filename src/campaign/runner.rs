@@ -64,8 +64,11 @@ pub struct Options {
 /// What a run did.
 #[derive(Debug, Clone)]
 pub struct Report {
-    /// Landings (or take-offs) computed by this run.
+    /// Samples computed by this run (attempted or not).
     pub computed: u64,
+    /// Of `computed`, the samples judged failed without a landing (or
+    /// take-off) attempted ([`Evaluator::attempted`]).
+    pub not_attempted: u64,
     /// Samples already on disk (resumed).
     pub resumed: u64,
     /// Samples of this shard.
@@ -84,21 +87,68 @@ pub struct Report {
     pub shard_complete: bool,
     /// The results, when written.
     pub summary: Option<super::results::Summary>,
+    /// `--resume` found the campaign (or this shard) already complete:
+    /// nothing was computed, the results were written again from the chunks.
+    pub already_complete: bool,
+}
+
+impl Report {
+    /// Landings (or take-offs) attempted by this run.
+    pub fn attempted(&self) -> u64 {
+        self.computed - self.not_attempted
+    }
+}
+
+/// Samples of `shard` present in complete chunk files in `dir` and the
+/// shard's samples: the progress a `--resume` continues from (read from
+/// the directory listing, so it can be called at any moment, e.g. by the
+/// signal handler's note).
+pub fn progress_on_disk(dir: &Path, plan: &Plan, shard: Shard) -> (u64, u64) {
+    let size = |c: u64| {
+        let r = plan.chunk_range(c);
+        r.end - r.start
+    };
+    let total = (0..plan.n_chunks())
+        .filter(|&c| shard.owns(c))
+        .map(size)
+        .sum();
+    let done = std::fs::read_dir(Dir(dir.to_path_buf()).chunks())
+        .into_iter()
+        .flatten()
+        .flatten()
+        .filter_map(|e| {
+            let n = e.file_name().to_string_lossy().into_owned();
+            let c: u64 = n.strip_suffix(".csv")?.parse().ok()?;
+            (n == format!("{c:08}.csv") && c < plan.n_chunks() && shard.owns(c)).then(|| size(c))
+        })
+        .sum();
+    (done, total)
+}
+
+/// The counters of a run, shared by its threads.
+#[derive(Default)]
+struct Counters {
+    computed: AtomicU64,
+    not_attempted: AtomicU64,
+    /// CPU time inside the evaluator [ns].
+    landing_ns: AtomicU64,
 }
 
 /// CPU-time figures of a run (`--json`'s `cpu`): process CPU, the
 /// landings' share, the overhead, per landing, and landings per CPU-second
-/// (= per core, whatever the load of the machine).
+/// (= per core, whatever the load of the machine); the per-sample figures
+/// are null when nothing was computed.
 pub fn cpu_figures(r: &Report) -> serde_json::Value {
-    let n = r.computed.max(1) as f64;
+    let n = r.computed as f64;
+    let per = |x: f64| (r.computed > 0).then(|| x / n);
     serde_json::json!({
         "process_s": r.cpu_s,
         "landings_s": r.landing_cpu_s,
         "overhead_s": r.cpu_s - r.landing_cpu_s,
-        "ms_per_landing": 1e3 * r.cpu_s / n,
-        "landing_ms_per_landing": 1e3 * r.landing_cpu_s / n,
-        "overhead_ms_per_landing": 1e3 * (r.cpu_s - r.landing_cpu_s) / n,
-        "landings_per_cpu_s": n / r.cpu_s.max(1e-9),
+        "ms_per_landing": per(1e3 * r.cpu_s),
+        "landing_ms_per_landing": per(1e3 * r.landing_cpu_s),
+        "overhead_ms_per_landing": per(1e3 * (r.cpu_s - r.landing_cpu_s)),
+        "landings_per_cpu_s": (r.computed > 0).then(|| n / r.cpu_s.max(1e-9)),
     })
 }
 
@@ -240,8 +290,7 @@ fn compute_chunk(
     c: u64,
     criteria: &[String],
     bar: &indicatif::ProgressBar,
-    counter: &AtomicU64,
-    landing_ns: &AtomicU64,
+    n: &Counters,
 ) -> Result<String, CliError> {
     let rows: Vec<String> = plan
         .chunk_range(c)
@@ -251,7 +300,7 @@ fn compute_chunk(
             let s = plan.sample(i);
             let t0 = super::cpu::thread_s();
             let o = eval.evaluate(cond, &s);
-            landing_ns.fetch_add(
+            n.landing_ns.fetch_add(
                 ((super::cpu::thread_s() - t0).max(0.0) * 1e9) as u64,
                 Ordering::Relaxed,
             );
@@ -274,7 +323,10 @@ fn compute_chunk(
                 .into());
             }
             bar.inc(1);
-            counter.fetch_add(1, Ordering::Relaxed);
+            n.computed.fetch_add(1, Ordering::Relaxed);
+            if !eval.attempted(&o) {
+                n.not_attempted.fetch_add(1, Ordering::Relaxed);
+            }
             Ok(Record::new(cond, &s, &o).to_line())
         })
         .collect::<Result<_, CliError>>()?;
@@ -303,6 +355,14 @@ pub fn run(
     }
     let meta = meta_for(text, &plan, eval, opts.shard);
     let dir = Dir(opts.out.clone());
+    // complete before: results (unsharded) or the shard's mark; prepare
+    // checks that it is this campaign
+    let already_complete = opts.resume
+        && if opts.shard.n == 1 {
+            dir.manifest().is_file()
+        } else {
+            dir.shard_done(opts.shard.k, opts.shard.n).is_file()
+        };
     prepare(&dir, &meta, opts.resume)?;
     let mine: Vec<u64> = (0..plan.n_chunks())
         .filter(|&c| opts.shard.owns(c))
@@ -343,12 +403,11 @@ pub fn run(
     } else {
         indicatif::ProgressBar::hidden()
     };
-    let counter = AtomicU64::new(0);
-    let landing_ns = AtomicU64::new(0);
+    let counters = Counters::default();
     let criteria = meta.criteria.clone();
     let work = || -> Result<(), CliError> {
         pending.par_iter().try_for_each(|&c| {
-            let csv = compute_chunk(&plan, eval, c, &criteria, &bar, &counter, &landing_ns)?;
+            let csv = compute_chunk(&plan, eval, c, &criteria, &bar, &counters)?;
             write_atomic(&dir.chunk(c), csv.as_bytes())
         })
     };
@@ -378,15 +437,17 @@ pub fn run(
         }
     }
     Ok(Report {
-        computed: counter.load(Ordering::Relaxed),
+        computed: counters.computed.load(Ordering::Relaxed),
+        not_attempted: counters.not_attempted.load(Ordering::Relaxed),
         resumed,
         shard_samples,
         elapsed: t0.elapsed(),
         cpu_s: super::cpu::process_s(),
-        landing_cpu_s: landing_ns.load(Ordering::Relaxed) as f64 * 1e-9,
+        landing_cpu_s: counters.landing_ns.load(Ordering::Relaxed) as f64 * 1e-9,
         finished,
         shard_complete,
         summary,
+        already_complete,
     })
 }
 

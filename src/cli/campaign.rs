@@ -63,6 +63,47 @@ pub fn load(path: Option<&std::path::Path>) -> Result<(String, String), CliError
     }
 }
 
+/// The report's line on what the run computed: the landings (take-offs)
+/// attempted, the samples not attempted (counted as failed), time and CPU
+/// per sample, the samples resumed; or that `--resume` found nothing to run.
+fn ran_line(r: &campaign::Report, what: &str, a: &CampaignArgs) -> String {
+    if r.already_complete {
+        return format!(
+            "nothing to run: {} already held this {} complete ({} samples); results written again from its chunks",
+            a.out.display(),
+            if a.shard.is_some_and(|s| s.n > 1) { "shard" } else { "campaign" },
+            r.shard_samples
+        );
+    }
+    let secs = r.elapsed.as_secs_f64();
+    let n = r.computed.max(1) as f64;
+    format!(
+        "ran {} {what}{} in {:.2} s ({:.0} samples/s on {} threads); CPU {:.2} s = {:.3} ms per sample ({:.0}/s per core): landings {:.3} ms, campaign overhead {:.3} ms{}",
+        r.attempted(),
+        if r.not_attempted > 0 {
+            format!(
+                " (and {} samples not attempted, counted as failed: the wind over the scenario's limit or the approach/take-off refused, see first_failed)",
+                r.not_attempted
+            )
+        } else {
+            String::new()
+        },
+        secs,
+        r.computed as f64 / secs.max(1e-9),
+        a.threads.unwrap_or_else(rayon::current_num_threads),
+        r.cpu_s,
+        1e3 * r.cpu_s / n,
+        n / r.cpu_s.max(1e-9),
+        1e3 * r.landing_cpu_s / n,
+        1e3 * (r.cpu_s - r.landing_cpu_s) / n,
+        if r.resumed > 0 {
+            format!("; {} resumed from {}", r.resumed, a.out.display())
+        } else {
+            String::new()
+        }
+    )
+}
+
 pub fn run(a: &CampaignArgs) -> Result<Verdict, CliError> {
     if let Some(t) = a.threads {
         if !(1..=1024).contains(&t) {
@@ -150,26 +191,29 @@ pub fn run(a: &CampaignArgs) -> Result<Verdict, CliError> {
         progress: !a.quiet,
         stop_after_chunks: None,
     };
-    let r = campaign::run(&text, &scenario, &eval, &opts)?;
-    let secs = r.elapsed.as_secs_f64();
-    let n = r.computed.max(1) as f64;
-    say!(
-        "ran {} {what} in {:.2} s ({:.0}/s on {} threads); CPU {:.2} s = {:.3} ms per sample ({:.0}/s per core): landings {:.3} ms, campaign overhead {:.3} ms{}",
-        r.computed,
-        secs,
-        r.computed as f64 / secs.max(1e-9),
-        a.threads.unwrap_or_else(rayon::current_num_threads),
-        r.cpu_s,
-        1e3 * r.cpu_s / n,
-        n / r.cpu_s.max(1e-9),
-        1e3 * r.landing_cpu_s / n,
-        1e3 * (r.cpu_s - r.landing_cpu_s) / n,
-        if r.resumed > 0 {
-            format!("; {} resumed from {}", r.resumed, a.out.display())
+    let resume_cmd = format!(
+        "elektrail campaign {}--out {}{} --resume",
+        a.scenario
+            .as_ref()
+            .map(|p| format!("{} ", p.display()))
+            .unwrap_or_default(),
+        a.out.display(),
+        if shard.n > 1 {
+            format!(" --shard {}/{}", shard.k, shard.n)
         } else {
             String::new()
         }
     );
+    {
+        let (out, plan) = (a.out.clone(), plan.clone());
+        let cmd = resume_cmd.clone();
+        output::set_interrupt_note(move || {
+            let (done, total) = campaign::runner::progress_on_disk(&out, &plan, shard);
+            format!("interrupted: {done} of {total} samples done (in complete chunks, kept in {}); continue with `{cmd}`", out.display())
+        });
+    }
+    let r = campaign::run(&text, &scenario, &eval, &opts)?;
+    say(&ran_line(&r, what, a));
     if let Some(s) = &r.summary {
         say(campaign::results::report(s).trim_end());
         say!(
@@ -192,10 +236,7 @@ pub fn run(a: &CampaignArgs) -> Result<Verdict, CliError> {
             a.out.display()
         )
     } else {
-        format!(
-            "campaign stopped before completion; continue with --resume --out {}",
-            a.out.display()
-        )
+        format!("campaign stopped before completion; continue with `{resume_cmd}`")
     };
     say(&text);
     let v = Verdict::pass(text);
