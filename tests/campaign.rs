@@ -447,3 +447,80 @@ min_probability = 1e-3
     let o = &op[0];
     assert!(o["over_site"]["p"].as_f64().unwrap() <= o["over_simulated"]["p"].as_f64().unwrap());
 }
+
+/// The synthetic landings with about 30 % of the samples judged without a
+/// landing (`w20_m_s`, the campaign's wind limit: no stop, no capture) and
+/// a calm fixed-ground stop of its own.
+struct PartlyAttempted;
+
+const PARTLY_STOP_M: f64 = 23.456;
+
+impl Evaluator for PartlyAttempted {
+    fn criteria(&self) -> Vec<String> {
+        Synthetic { fail_on: None }.criteria()
+    }
+    fn rail_criterion(&self) -> Option<String> {
+        Some("stop_within_rail".into())
+    }
+    fn fixed_ground_stop_m(&self) -> Option<f64> {
+        Some(PARTLY_STOP_M)
+    }
+    fn evaluate(&self, c: &Condition, s: &Sample) -> Result<Outcome, String> {
+        let mut o = Synthetic { fail_on: None }.evaluate(c, s)?;
+        if uniform(s.seed, 50) < 0.3 {
+            o.success = false;
+            o.first_failed = Some("w20_m_s".into());
+            o.margins = vec![f64::NAN; 3];
+            o.capture_time_s = f64::NAN;
+            o.stop_x_m = f64::NAN;
+            o.rail_length_m = f64::NAN;
+        }
+        Ok(o)
+    }
+}
+
+/// Review rv9 F1: with samples over the wind limit in every sea state,
+/// sizing.csv sizes each state over its attempted samples (the
+/// ⌈0.99·attempted⌉-th smallest stop and capture time of a direct
+/// evaluation) and reports the not-attempted share beside it. The
+/// earlier sizing counted every sample: with 30 % without a stop it was
+/// "not reached" (empty) everywhere.
+#[test]
+fn sizing_is_over_the_attempted_samples_with_the_share_not_attempted() {
+    let d = tmp("partly");
+    let s = Scenario::parse(SCEN, "synthetic.toml").unwrap();
+    campaign::run(SCEN, &s, &PartlyAttempted, &opts(&d)).unwrap();
+    let plan = campaign::Plan::new(&s);
+    let csv = std::fs::read_to_string(d.join("sizing.csv")).unwrap();
+    let mut lines = csv.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| head.iter().position(|h| *h == name).unwrap();
+    for (ci, c) in plan.conditions.iter().enumerate() {
+        let row: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let (mut stops, mut caps, mut not) = (vec![], vec![], 0u64);
+        for j in 0..plan.samples_per_condition {
+            let o = PartlyAttempted
+                .evaluate(c, &plan.sample(ci as u64 * plan.samples_per_condition + j))
+                .unwrap();
+            if o.first_failed.as_deref() == Some("w20_m_s") {
+                not += 1;
+            } else {
+                stops.push(o.stop_x_m);
+                caps.push(o.capture_time_s);
+            }
+        }
+        let n = plan.samples_per_condition;
+        assert!(not > 10 && not < n - 10, "{not} of {n} not attempted");
+        stops.sort_by(f64::total_cmp);
+        caps.sort_by(f64::total_cmp);
+        let k = (0.99 * stops.len() as f64).ceil() as usize;
+        let num = |name: &str| row[col(name)].parse::<f64>().unwrap();
+        assert_eq!(num("rail_needed_m"), stops[k - 1], "condition {ci}");
+        assert_eq!(num("window_needed_s"), caps[k - 1], "condition {ci}");
+        assert_eq!(num("attempted"), (n - not) as f64);
+        assert_eq!(num("not_attempted_fraction"), not as f64 / n as f64);
+        assert_eq!(row[col("not_attempted_reasons")], format!("w20_m_s={not}"));
+        assert_eq!(row[col("rail_status")], "reached");
+        assert_eq!(num("fixed_ground_stop_m"), PARTLY_STOP_M);
+    }
+}

@@ -50,6 +50,25 @@ pub const TAKEOFF_REFUSED: &str = "takeoff_refused";
 /// campaign. A refused start trim is [`APPROACH_WIND`].
 pub const APPROACH_REFUSED: &str = "approach_refused";
 
+/// Why a sample was not attempted, from its first-failed name: the
+/// campaign's names for a sample judged without running a landing or
+/// take-off — the wind limit [`WIND_CRITERION`], a start the aircraft model
+/// refuses [`APPROACH_WIND`], and the refusals [`APPROACH_REFUSED`]`:FIELD`
+/// / [`TAKEOFF_REFUSED`]`:FIELD` — else None (the sample was attempted:
+/// successful, or failed by a landing or take-off criterion).
+pub fn not_attempted_reason(first_failed: &str) -> Option<&str> {
+    let refused = |prefix: &str| {
+        first_failed
+            .strip_prefix(prefix)
+            .is_some_and(|rest| rest.is_empty() || rest.starts_with(':'))
+    };
+    (first_failed == WIND_CRITERION
+        || first_failed == APPROACH_WIND
+        || refused(APPROACH_REFUSED)
+        || refused(TAKEOFF_REFUSED))
+    .then_some(first_failed)
+}
+
 /// `prefix:FIELD` for a refusal, the field reduced to one samples.csv token.
 fn refused_name(prefix: &str, a: &elektrail_aircraft::AircraftError) -> String {
     let field: String = a
@@ -369,16 +388,13 @@ impl Evaluator for OffshoreEvaluator {
     fn fixed_ground_stop_m(&self) -> Option<f64> {
         self.fixed_ground_stop_m
     }
-    /// Not attempted: the mean wind over the limit ([`WIND_CRITERION`]) or a
-    /// sample the aircraft model refused ([`APPROACH_WIND`],
-    /// [`APPROACH_REFUSED`]`:FIELD`, [`TAKEOFF_REFUSED`]`:FIELD`).
+    /// Not attempted: the mean wind over the limit or a sample the aircraft
+    /// model refused, by its first-failed name ([`not_attempted_reason`]).
     fn attempted(&self, o: &Outcome) -> bool {
-        !o.first_failed.as_deref().is_some_and(|f| {
-            f == WIND_CRITERION
-                || f == APPROACH_WIND
-                || f.starts_with(APPROACH_REFUSED)
-                || f.starts_with(TAKEOFF_REFUSED)
-        })
+        o.first_failed
+            .as_deref()
+            .and_then(not_attempted_reason)
+            .is_none()
     }
     fn evaluate(&self, c: &Condition, s: &Sample) -> Result<Outcome, String> {
         let wind_margin = (self.max_w20_m_s - s.w20_m_s.abs()) / self.max_w20_m_s;
@@ -548,5 +564,30 @@ mod tests {
         assert_eq!(o.first_failed, r.first_failed);
         assert_eq!(o.stop_x_m, r.stop_x_m);
         assert!(o.capture_time_s.is_nan());
+    }
+
+    /// The not-attempted names are exactly the campaign's: the wind limit,
+    /// the refused start and the refusals with their field; a landing or
+    /// take-off criterion (even one starting like a refusal) is attempted.
+    #[test]
+    fn not_attempted_names_the_campaigns_reasons() {
+        for f in [
+            WIND_CRITERION,
+            APPROACH_WIND,
+            "approach_refused:state.alpha",
+            "takeoff_refused:state.alpha",
+            TAKEOFF_REFUSED,
+        ] {
+            assert_eq!(not_attempted_reason(f), Some(f), "{f}");
+        }
+        for f in [
+            "",
+            "sink_rate_m_s",
+            "stop_x_m",
+            "w20_m_s_x",
+            "takeoff_refusedx",
+        ] {
+            assert_eq!(not_attempted_reason(f), None, "{f}");
+        }
     }
 }

@@ -8,6 +8,7 @@ use std::path::Path;
 
 use serde::Serialize;
 
+use super::offshore::not_attempted_reason;
 use super::plan::{Plan, Unsimulated};
 use super::record::{header, Record};
 use super::scenario::Scenario;
@@ -74,23 +75,115 @@ impl ConditionSummary {
     }
 }
 
-/// What one condition needs for the target success probability.
+/// What the current design needs in one condition, sized on the samples
+/// where a landing (or take-off) was attempted: a sample the campaign judged
+/// without running one ([`not_attempted_reason`]: over the wind limit, or
+/// refused by the aircraft model) has no stop and no capture, and no rail or
+/// window could change that, so it is counted apart ([`Self::not_attempted`],
+/// [`Self::not_attempted_fraction`]) instead of making every windy sea state
+/// "not reached".
 #[derive(Debug, Clone, Serialize)]
 pub struct Sizing {
     pub target_success: f64,
-    /// Shortest rail on which at least the target fraction of the carriages
-    /// stop (every sample counts: loaded after a capture, or empty after a
-    /// wave-off — both must stop on the rail) [m]: the ⌈target·n⌉-th smallest
-    /// stop position.
+    /// Samples where a landing (take-off) was attempted: the sizing's `n`.
+    pub attempted: u64,
+    /// Samples not attempted, per reason (their `first_failed`: `w20_m_s`,
+    /// `approach_wind`, `approach_refused:FIELD`, `takeoff_refused:FIELD`).
+    pub not_attempted: BTreeMap<String, u64>,
+    /// Share of the condition's samples not attempted [-] (0 … 1): the
+    /// share of the sea state's time the landing is not attempted.
+    pub not_attempted_fraction: f64,
+    /// Shortest rail on which at least the target share of the *attempted*
+    /// samples' carriages stop (loaded after a capture, or empty after a
+    /// wave-off — both must stop on the rail) [m]: the
+    /// ⌈target·attempted⌉-th smallest stop position. The carriage's motion
+    /// does not depend on the rail length simulated (it only judges
+    /// `stop_x_m`), so a stop past its end is the rail that sample needs; a
+    /// sample without a stop position counts as longer than any. None ("not
+    /// reached") when that order statistic is such a sample, or when nothing
+    /// was attempted.
     pub rail_needed_m: Option<f64>,
-    /// Fraction of the samples captured inside the simulated window (None
-    /// for a take-off: nothing is captured).
+    /// Fraction of *all* the condition's samples captured inside the
+    /// simulated window (None for a take-off: nothing is captured).
     pub captured_fraction: Option<f64>,
+    /// Fraction of the attempted samples captured inside the simulated
+    /// window (None for a take-off or when nothing was attempted).
+    pub captured_fraction_of_attempted: Option<f64>,
     /// Shortest synchronisation window (from its opening) inside which at
-    /// least the target fraction of the samples were captured [s]; None when
-    /// fewer were captured inside the simulated window (a longer window,
-    /// `[params] t_sync`, would have to be simulated to size it).
+    /// least the target share of the *attempted* landings were captured
+    /// [s]: the ⌈target·attempted⌉-th smallest capture time. None ("not
+    /// reached") when fewer were captured inside the simulated window (a
+    /// longer window, `[params] t_sync`, would have to be simulated to size
+    /// it), when nothing was attempted, and for a take-off.
     pub window_needed_s: Option<f64>,
+}
+
+/// [`Sizing::rail_needed_m`] / [`Sizing::window_needed_s`] in words.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SizingStatus {
+    /// Sized: the value is the order statistic.
+    Reached,
+    /// Fewer than the target share of the attempted samples have a stop
+    /// position / were captured inside the simulated window.
+    NotReached,
+    /// No sample of the condition was attempted: nothing to size.
+    NoneAttempted,
+    /// A take-off's window: nothing is captured.
+    NotApplicable,
+}
+
+impl SizingStatus {
+    /// The `rail_status` / `window_status` value of sizing.csv.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Reached => "reached",
+            Self::NotReached => "not_reached",
+            Self::NoneAttempted => "none_attempted",
+            Self::NotApplicable => "not_applicable",
+        }
+    }
+    /// As the printed report shows it, `value` when reached.
+    fn shown(self, value: Option<f64>, decimals: usize) -> String {
+        match (self, value) {
+            (Self::Reached, Some(v)) => format!("{v:.decimals$}"),
+            (Self::NotReached, _) => "not reached".into(),
+            (Self::NoneAttempted, _) => "none attempted".into(),
+            _ => "-".into(),
+        }
+    }
+}
+
+impl Sizing {
+    fn status(&self, value: Option<f64>) -> SizingStatus {
+        if value.is_some() {
+            SizingStatus::Reached
+        } else if self.attempted == 0 {
+            SizingStatus::NoneAttempted
+        } else {
+            SizingStatus::NotReached
+        }
+    }
+    /// Whether [`Self::rail_needed_m`] was reached.
+    pub fn rail_status(&self) -> SizingStatus {
+        self.status(self.rail_needed_m)
+    }
+    /// Whether [`Self::window_needed_s`] was reached (not applicable to a take-off).
+    pub fn window_status(&self) -> SizingStatus {
+        if self.captured_fraction.is_none() {
+            SizingStatus::NotApplicable
+        } else {
+            self.status(self.window_needed_s)
+        }
+    }
+    /// `reason=count;…` of the samples not attempted (empty: none), the
+    /// `not_attempted_reasons` column of sizing.csv.
+    pub fn not_attempted_reasons(&self) -> String {
+        self.not_attempted
+            .iter()
+            .map(|(k, n)| format!("{k}={n}"))
+            .collect::<Vec<_>>()
+            .join(";")
+    }
 }
 
 /// Operability of one operation over the scatter diagram.
@@ -133,28 +226,39 @@ pub struct Summary {
 
 fn sizing(recs: &[&Record], target: f64, takeoff: bool) -> Sizing {
     let n = recs.len();
-    let k = ((target * n as f64) - 1e-9).ceil().max(1.0) as usize;
-    let mut stops: Vec<f64> = recs
+    let mut not_attempted: BTreeMap<String, u64> = BTreeMap::new();
+    let mut attempted: Vec<&Record> = Vec::with_capacity(n);
+    for r in recs {
+        match not_attempted_reason(&r.first_failed) {
+            Some(why) => *not_attempted.entry(why.to_string()).or_insert(0) += 1,
+            None => attempted.push(r),
+        }
+    }
+    let m = attempted.len();
+    // the k-th smallest of the attempted samples (1-based)
+    let k = ((target * m as f64) - 1e-9).ceil().max(1.0) as usize;
+    let mut stops: Vec<f64> = attempted
         .iter()
         .map(|r| r.stop_x_m)
         .filter(|x| x.is_finite())
         .collect();
     stops.sort_by(f64::total_cmp);
-    let mut caps: Vec<f64> = recs
+    let mut caps: Vec<f64> = attempted
         .iter()
         .map(|r| r.capture_time_s)
         .filter(|t| t.is_finite())
         .collect();
     caps.sort_by(f64::total_cmp);
+    let get = |v: &[f64]| if m == 0 { None } else { v.get(k - 1).copied() };
     Sizing {
         target_success: target,
-        rail_needed_m: stops.get(k - 1).copied(),
+        attempted: m as u64,
+        not_attempted,
+        not_attempted_fraction: (n - m) as f64 / n.max(1) as f64,
+        rail_needed_m: get(&stops),
         captured_fraction: (!takeoff).then(|| caps.len() as f64 / n.max(1) as f64),
-        window_needed_s: if takeoff {
-            None
-        } else {
-            caps.get(k - 1).copied()
-        },
+        captured_fraction_of_attempted: (!takeoff && m > 0).then(|| caps.len() as f64 / m as f64),
+        window_needed_s: if takeoff { None } else { get(&caps) },
     }
 }
 
@@ -421,6 +525,9 @@ pub fn summary_csv(s: &Summary) -> String {
             h.push(format!("margin_{p}_{c}"));
         }
     }
+    // added after the margins (the columns before keep their positions)
+    h.push("attempted".into());
+    h.push("not_attempted_fraction".into());
     let mut out = h.join(",") + "\n";
     for c in &s.conditions {
         let mut row = vec![
@@ -451,37 +558,61 @@ pub fn summary_csv(s: &Summary) -> String {
                 });
             }
         }
+        row.push(c.sizing.attempted.to_string());
+        row.push(c.sizing.not_attempted_fraction.to_string());
         out.push_str(&row.join(","));
         out.push('\n');
     }
     out
 }
 
-/// `sizing.csv`.
+/// `sizing.csv`, one row per condition. The first twelve columns are the
+/// original ones (same names and order; `rail_needed_m` and
+/// `window_needed_s` are now sized on the attempted samples, see
+/// [`Sizing`]); the columns after `t_sync_s` were added: `n`, `attempted`,
+/// `not_attempted_fraction`, `not_attempted_reasons` (`reason=count;…`),
+/// `p_success_of_attempted`, `fixed_ground_stop_m` (the
+/// calm fixed-ground stop of this model: the like-for-like reference of
+/// `rail_needed_m`), `rail_status`, `captured_fraction_of_attempted`,
+/// `window_status` (`reached`, `not_reached`, `none_attempted`,
+/// `not_applicable`: [`SizingStatus`]).
 pub fn sizing_csv(s: &Summary) -> String {
     let mut out = String::from(
-        "condition,operation,hs_m,tp_s,target_success,p_success,rail_needed_m,captured_fraction,window_needed_s,paper_rail_m,model_fixed_ground_rail_m,t_sync_s\n",
+        "condition,operation,hs_m,tp_s,target_success,p_success,rail_needed_m,captured_fraction,window_needed_s,paper_rail_m,model_fixed_ground_rail_m,t_sync_s,\
+         n,attempted,not_attempted_fraction,not_attempted_reasons,p_success_of_attempted,fixed_ground_stop_m,rail_status,captured_fraction_of_attempted,window_status\n",
     );
     for c in &s.conditions {
-        let (paper, model) = if c.operation == "takeoff" {
+        let takeoff = c.operation == "takeoff";
+        let (paper, model) = if takeoff {
             (s.paper_rail_takeoff_m, s.model_fixed_ground_takeoff_m)
         } else {
             (s.paper_rail_landing_m, s.model_fixed_ground_landing_m)
         };
+        let z = &c.sizing;
         out.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             c.condition,
             c.operation,
             c.hs_m,
             c.tp_s,
-            c.sizing.target_success,
+            z.target_success,
             c.success.p,
-            opt(c.sizing.rail_needed_m),
-            opt(c.sizing.captured_fraction),
-            opt(c.sizing.window_needed_s),
+            opt(z.rail_needed_m),
+            opt(z.captured_fraction),
+            opt(z.window_needed_s),
             paper,
             model,
-            s.t_sync_s
+            s.t_sync_s,
+            c.n,
+            z.attempted,
+            z.not_attempted_fraction,
+            z.not_attempted_reasons(),
+            opt((z.attempted > 0).then(|| c.successes as f64 / z.attempted as f64)),
+            // the calm fixed-ground stop is the landing's
+            opt(s.fixed_ground_stop_m.filter(|_| !takeoff)),
+            z.rail_status().name(),
+            opt(z.captured_fraction_of_attempted),
+            z.window_status().name(),
         ));
     }
     out
@@ -631,7 +762,7 @@ pub fn report(s: &Summary) -> String {
     let mut o = String::new();
     let _ = writeln!(
         o,
-        "{:>9} {:>6} {:>6} {:>8} {:>6}  {:>24}  {:>22}  {:>11}  {:>11}",
+        "{:>9} {:>6} {:>6} {:>8} {:>6}  {:>24}  {:>22}  {:>14}  {:>14}  not attempted",
         "operation",
         "Hs[m]",
         "Tp[s]",
@@ -639,8 +770,8 @@ pub fn report(s: &Summary) -> String {
         "n",
         "P(success) [95% Wilson]",
         "most frequent failure",
-        "rail[m]",
-        "window[s]"
+        "rail[m]*",
+        "window[s]*"
     );
     for c in &s.conditions {
         let top = c
@@ -650,13 +781,24 @@ pub fn report(s: &Summary) -> String {
             .max_by_key(|(_, &n)| n)
             .map(|(k, n)| format!("{k} ({n})"))
             .unwrap_or_else(|| "-".into());
-        let f = |x: Option<f64>, d: usize| {
-            x.map(|v| format!("{v:.d$}"))
-                .unwrap_or_else(|| "not reached".into())
+        let z = &c.sizing;
+        let not_attempted = if z.not_attempted.is_empty() {
+            "-".to_string()
+        } else {
+            let why: Vec<String> = z
+                .not_attempted
+                .iter()
+                .map(|(k, n)| format!("{k} {n}"))
+                .collect();
+            format!(
+                "{:.1} % ({})",
+                100.0 * z.not_attempted_fraction,
+                why.join(", ")
+            )
         };
         let _ = writeln!(
             o,
-            "{:>9} {:>6.2} {:>6.2} {:>8} {:>6}  {:>7.4} [{:.4}, {:.4}]  {:>22}  {:>11}  {:>11}{}",
+            "{:>9} {:>6.2} {:>6.2} {:>8} {:>6}  {:>7.4} [{:.4}, {:.4}]  {:>22}  {:>14}  {:>14}  {}{}",
             c.operation,
             c.hs_m,
             c.tp_s,
@@ -668,12 +810,9 @@ pub fn report(s: &Summary) -> String {
             c.success.lo,
             c.success.hi,
             top,
-            f(c.sizing.rail_needed_m, 2),
-            if c.operation == "takeoff" {
-                "-".to_string()
-            } else {
-                f(c.sizing.window_needed_s, 3)
-            },
+            z.rail_status().shown(z.rail_needed_m, 2),
+            z.window_status().shown(z.window_needed_s, 3),
+            not_attempted,
             if c.validity_warnings.is_empty() {
                 String::new()
             } else {
@@ -713,24 +852,82 @@ pub fn report(s: &Summary) -> String {
         let _ = writeln!(o, "{line}");
     }
     let rail_needed = rail_needed_by_operation(s);
-    let landings = s
-        .conditions
-        .iter()
-        .filter(|c| c.operation == "landing")
-        .count();
-    let unreached = s
-        .conditions
-        .iter()
-        .filter(|c| c.operation == "landing" && c.sizing.window_needed_s.is_none())
-        .count();
+    let count = |op: &str, f: &dyn Fn(&Sizing) -> bool| {
+        s.conditions
+            .iter()
+            .filter(|c| c.operation == op && f(&c.sizing))
+            .count()
+    };
+    let landings = count("landing", &|_| true);
     let target = s
         .conditions
         .first()
         .map(|c| c.sizing.target_success)
         .unwrap_or(0.99);
+    let with_not_attempted = s
+        .conditions
+        .iter()
+        .filter(|c| !c.sizing.not_attempted.is_empty())
+        .count();
+    let none_attempted = s
+        .conditions
+        .iter()
+        .filter(|c| c.sizing.attempted == 0)
+        .count();
+    let most_not_attempted = s
+        .conditions
+        .iter()
+        .map(|c| c.sizing.not_attempted_fraction)
+        .fold(0.0, f64::max);
+    let rail_unreached: usize = s
+        .conditions
+        .iter()
+        .filter(|c| c.sizing.rail_status() == SizingStatus::NotReached)
+        .count();
+    let ops = operations(s);
+    let noun = match (ops.contains(&"landing"), ops.contains(&"takeoff")) {
+        (true, true) => "landings / take-offs",
+        (false, true) => "take-offs",
+        _ => "landings",
+    };
+    let weighted: Vec<String> = ops
+        .iter()
+        .filter_map(|op| {
+            let share = not_attempted_time_share(s, op)?;
+            Some(format!(
+                "{:.2} % of the simulated time ({op})",
+                100.0 * share
+            ))
+        })
+        .collect();
+    let not_attempted_line = if with_not_attempted == 0 {
+        "every sample attempted".to_string()
+    } else {
+        format!(
+            "not attempted (over the wind limit or refused by the aircraft model: no rail or window changes that, so left out of the sizing and shown apart) in {} of {} sea states, at most {:.1} % of a sea state's samples{}{}",
+            with_not_attempted,
+            s.conditions.len(),
+            100.0 * most_not_attempted,
+            if weighted.is_empty() {
+                String::new()
+            } else {
+                format!(", occurrence-weighted {}", weighted.join(", "))
+            },
+            if none_attempted > 0 {
+                format!("; {none_attempted} sea state(s) with none attempted")
+            } else {
+                String::new()
+            },
+        )
+    };
     let _ = writeln!(
         o,
-        "sizing for {:.1} % of the carriages stopped / aircraft captured: rail needed up to {} (the calm fixed-ground landing of this model stops at {}; eq. 27–30 lengths: paper L_l {} m, this model L_l {:.2} m, L_t {:.2} m, L {:.2} m = the rail simulated); window: {} of {} sea states capture {:.1} % inside the simulated t_sync = {} s (\"not reached\": simulate a longer window)",
+        "sizing per sea state for {:.1} % of the attempted {noun} (rail[m]*, window[s]*: the stop position / capture time at that share of the attempted samples, not a length giving P(success) >= {target}); {not_attempted_line}",
+        100.0 * target,
+    );
+    let _ = writeln!(
+        o,
+        "  rail for {:.1} % of the attempted carriages to stop, the largest over the sea states: {} (the calm fixed-ground landing of this model stops at {}, the like-for-like reference; eq. 27–30 lengths: paper L_l {} m, this model L_l {:.2} m, L_t {:.2} m, L {:.2} m = the rail simulated); {} sea state(s) not reached (more than {:.1} % of the attempted samples without a stop position)",
         100.0 * target,
         rail_needed,
         s.fixed_ground_stop_m.map(|x| format!("{x:.2} m")).unwrap_or_else(|| "-".into()),
@@ -738,12 +935,35 @@ pub fn report(s: &Summary) -> String {
         s.model_fixed_ground_landing_m,
         s.model_fixed_ground_takeoff_m,
         s.model_fixed_ground_system_m,
-        landings - unreached,
-        landings,
-        100.0 * target,
-        s.t_sync_s
+        rail_unreached,
+        100.0 * (1.0 - target),
     );
+    if landings > 0 {
+        let _ = writeln!(
+            o,
+            "  window: {} of {} landing sea states capture {:.1} % of the attempted landings inside the simulated t_sync = {} s; {} not reached (simulate a longer window, `[params] t_sync`, to size them)",
+            count("landing", &|z| z.window_status() == SizingStatus::Reached),
+            landings,
+            100.0 * target,
+            s.t_sync_s,
+            count("landing", &|z| z.window_status() == SizingStatus::NotReached),
+        );
+    }
     o
+}
+
+/// The occurrence-weighted share of the simulated time in which `op` is
+/// not attempted [-]: Σ pᵢ·fᵢ / Σ pᵢ over the operation's sea states, with
+/// pᵢ the occurrence and fᵢ [`Sizing::not_attempted_fraction`]; None without
+/// occurrence (a sea-state list without probabilities) or sea states of `op`.
+pub fn not_attempted_time_share(s: &Summary, op: &str) -> Option<f64> {
+    let (mut w, mut wf) = (0.0, 0.0);
+    for c in s.conditions.iter().filter(|c| c.operation == op) {
+        let p = c.probability?;
+        w += p;
+        wf += p * c.sizing.not_attempted_fraction;
+    }
+    (w > 0.0).then(|| wf / w)
 }
 
 /// The operations of the summary's conditions, in their order.
@@ -846,6 +1066,11 @@ pub fn json_summary(s: &Summary) -> serde_json::Value {
                 "first_failed": c.first_failed.iter().filter(|(_, &n)| n > 0).collect::<BTreeMap<_, _>>(),
                 "rail_needed_m": c.sizing.rail_needed_m,
                 "window_needed_s": c.sizing.window_needed_s,
+                "attempted": c.sizing.attempted,
+                "not_attempted": c.sizing.not_attempted,
+                "not_attempted_fraction": c.sizing.not_attempted_fraction,
+                "rail_status": c.sizing.rail_status().name(),
+                "window_status": c.sizing.window_status().name(),
                 "validity_warnings": c.validity_warnings,
             })
         })
@@ -897,4 +1122,92 @@ pub fn json_report(
         m.extend(e);
     }
     j
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A landing sample: `first_failed` ("" = success), stop [m], capture [s]
+    /// (NaN: none), the other fields as a not-attempted row leaves them.
+    fn rec(first_failed: &str, stop_x_m: f64, capture_time_s: f64) -> Record {
+        Record {
+            index: 0,
+            condition: 0,
+            operation: "landing".into(),
+            hs_m: 2.0,
+            tp_s: 8.0,
+            u10_m_s: 10.0,
+            w20_m_s: 10.0,
+            wind_from_deg: 0.0,
+            seed: 1,
+            success: first_failed.is_empty(),
+            first_failed: first_failed.into(),
+            capture_time_s,
+            window_s: 0.0,
+            stop_x_m,
+            rail_length_m: 26.8,
+            peak_uav_accel_m_s2: f64::NAN,
+            peak_carriage_accel_m_s2: f64::NAN,
+            hold_down_n: f64::NAN,
+            margins: vec![],
+        }
+    }
+
+    /// Review rv9 F1: a sea state where some samples are over the wind limit
+    /// (or refused) is sized over the attempted ones — the 99 % order
+    /// statistic of their stops and captures — and the not-attempted share
+    /// is reported beside it. Counting every sample (the earlier sizing)
+    /// made this state "not reached": 4 of 10 samples have no stop.
+    #[test]
+    fn sizing_counts_only_the_attempted_samples() {
+        let nan = f64::NAN;
+        let mut recs = vec![
+            rec("w20_m_s", nan, nan),
+            rec("w20_m_s", nan, nan),
+            rec("w20_m_s", nan, nan),
+            rec("approach_wind", nan, nan),
+        ];
+        // six attempted landings, stops 25.0 … 20.0 m, captures 0.06 … 0.01 s
+        for i in 0..6 {
+            let fails = if i == 0 { "sink_rate_m_s" } else { "" };
+            recs.push(rec(fails, 25.0 - i as f64, 0.06 - 0.01 * i as f64));
+        }
+        let refs: Vec<&Record> = recs.iter().collect();
+        let z = sizing(&refs, 0.99, false);
+        assert_eq!(z.attempted, 6);
+        assert_eq!(z.not_attempted_fraction, 0.4);
+        assert_eq!(z.not_attempted_reasons(), "approach_wind=1;w20_m_s=3");
+        // ⌈0.99·6⌉ = 6th smallest of the attempted
+        assert_eq!(z.rail_needed_m, Some(25.0));
+        assert_eq!(z.window_needed_s, Some(0.06));
+        assert_eq!(z.rail_status(), SizingStatus::Reached);
+        assert_eq!(z.captured_fraction, Some(0.6));
+        assert_eq!(z.captured_fraction_of_attempted, Some(1.0));
+        // at 50 %: the 3rd smallest
+        let z = sizing(&refs, 0.5, false);
+        assert_eq!(z.rail_needed_m, Some(22.0));
+        assert!((z.window_needed_s.unwrap() - 0.03).abs() < 1e-15);
+
+        // a wave-off among the attempted (a stop, no capture): the rail is
+        // sized, the window is not reached inside the simulated one
+        recs.push(rec("dz_m", 21.5, nan));
+        let refs: Vec<&Record> = recs.iter().collect();
+        let z = sizing(&refs, 0.99, false);
+        assert_eq!(z.attempted, 7);
+        assert_eq!(z.rail_needed_m, Some(25.0));
+        assert_eq!(z.window_needed_s, None);
+        assert_eq!(z.window_status(), SizingStatus::NotReached);
+        assert_eq!(z.window_status().shown(z.window_needed_s, 3), "not reached");
+
+        // nothing attempted: nothing to size, said so
+        let z = sizing(&refs[..4], 0.99, false);
+        assert_eq!((z.attempted, z.not_attempted_fraction), (0, 1.0));
+        assert_eq!(z.rail_status(), SizingStatus::NoneAttempted);
+        assert_eq!(z.window_status(), SizingStatus::NoneAttempted);
+        // a take-off has no window
+        let z = sizing(&refs, 0.99, true);
+        assert_eq!(z.window_status(), SizingStatus::NotApplicable);
+        assert_eq!(z.rail_needed_m, Some(25.0));
+    }
 }
