@@ -449,8 +449,9 @@ min_probability = 1e-3
 }
 
 /// The synthetic landings with about 30 % of the samples judged without a
-/// landing (`w20_m_s`, the campaign's wind limit: no stop, no capture) and
-/// a calm fixed-ground stop of its own.
+/// landing (`w20_m_s`, the campaign's wind limit: no stop, no capture), in
+/// the sea states above Hs 1 m about 5 % of the attempted ones waved off
+/// (a stop, no capture), and a calm fixed-ground stop of its own.
 struct PartlyAttempted;
 
 const PARTLY_STOP_M: f64 = 23.456;
@@ -474,15 +475,21 @@ impl Evaluator for PartlyAttempted {
             o.capture_time_s = f64::NAN;
             o.stop_x_m = f64::NAN;
             o.rail_length_m = f64::NAN;
+        } else if c.hs_m > 1.0 && uniform(s.seed, 51) < 0.05 {
+            o.success = false;
+            o.first_failed = Some("dx".into());
+            o.capture_time_s = f64::NAN;
         }
         Ok(o)
     }
 }
 
-/// Review rv9 F1: with samples over the wind limit in every sea state,
+/// Review rv9 F1/F3: with samples over the wind limit in every sea state,
 /// sizing.csv sizes each state over its attempted samples (the
 /// ⌈0.99·attempted⌉-th smallest stop and capture time of a direct
-/// evaluation) and reports the not-attempted share beside it. The
+/// evaluation), reports the not-attempted share beside it, and sizing.svg
+/// says so, with the evaluator's calm fixed-ground stop and the paper's
+/// L_l as labelled lines. The
 /// earlier sizing counted every sample: with 30 % without a stop it was
 /// "not reached" (empty) everywhere.
 #[test]
@@ -495,6 +502,7 @@ fn sizing_is_over_the_attempted_samples_with_the_share_not_attempted() {
     let mut lines = csv.lines();
     let head: Vec<&str> = lines.next().unwrap().split(',').collect();
     let col = |name: &str| head.iter().position(|h| *h == name).unwrap();
+    let (mut window_unreached, mut not_total) = (0, 0);
     for (ci, c) in plan.conditions.iter().enumerate() {
         let row: Vec<&str> = lines.next().unwrap().split(',').collect();
         let (mut stops, mut caps, mut not) = (vec![], vec![], 0u64);
@@ -506,7 +514,7 @@ fn sizing_is_over_the_attempted_samples_with_the_share_not_attempted() {
                 not += 1;
             } else {
                 stops.push(o.stop_x_m);
-                caps.push(o.capture_time_s);
+                caps.extend(Some(o.capture_time_s).filter(|t| t.is_finite()));
             }
         }
         let n = plan.samples_per_condition;
@@ -516,11 +524,35 @@ fn sizing_is_over_the_attempted_samples_with_the_share_not_attempted() {
         let k = (0.99 * stops.len() as f64).ceil() as usize;
         let num = |name: &str| row[col(name)].parse::<f64>().unwrap();
         assert_eq!(num("rail_needed_m"), stops[k - 1], "condition {ci}");
-        assert_eq!(num("window_needed_s"), caps[k - 1], "condition {ci}");
+        match caps.get(k - 1) {
+            Some(&t) => assert_eq!(num("window_needed_s"), t, "condition {ci}"),
+            None => {
+                assert_eq!(row[col("window_needed_s")], "", "condition {ci}");
+                assert_eq!(row[col("window_status")], "not_reached");
+                window_unreached += 1;
+            }
+        }
+        not_total += not;
         assert_eq!(num("attempted"), (n - not) as f64);
         assert_eq!(num("not_attempted_fraction"), not as f64 / n as f64);
         assert_eq!(row[col("not_attempted_reasons")], format!("w20_m_s={not}"));
         assert_eq!(row[col("rail_status")], "reached");
         assert_eq!(num("fixed_ground_stop_m"), PARTLY_STOP_M);
     }
+    let svg = std::fs::read_to_string(d.join("sizing.svg")).unwrap();
+    for text in [
+        "99.0 % of the attempted landings, per sea state",
+        "paper L_l = 19.3 m",
+        "calm fixed-ground landing stops at 23.46 m",
+        "rail length needed [m]",
+        "samples not attempted",
+        &format!("not reached within t_sync: {window_unreached} sea state(s)"),
+    ] {
+        assert!(svg.contains(text), "sizing.svg lacks `{text}`");
+    }
+    assert!(window_unreached > 0 && window_unreached < 3);
+    // failure_modes.svg's legend names the not-attempted mode with its total
+    let svg = std::fs::read_to_string(d.join("failure_modes.svg")).unwrap();
+    let w20 = format!("w20_m_s ({not_total}, not attempted)");
+    assert!(svg.contains(&w20), "failure_modes.svg lacks `{w20}`");
 }

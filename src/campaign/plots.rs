@@ -9,6 +9,8 @@ use super::results::{MarginHistograms, Summary};
 use super::store::write_atomic;
 use crate::plot::PALETTE;
 
+mod sizing;
+
 type Res = Result<(), crate::cli::verdict::CliError>;
 
 fn e<E: std::fmt::Debug>(x: E) -> crate::cli::verdict::CliError {
@@ -33,14 +35,14 @@ fn ramp(p: f64) -> RGBColor {
 pub fn draw(name: &str, path: &Path, s: &Summary, hist: &MarginHistograms) -> Res {
     let mut buf = String::new();
     {
-        let (w, h) = (1100u32, 760u32);
+        let (w, h) = (figure_width(name, s), 760u32);
         let root = SVGBackend::with_string(&mut buf, (w, h)).into_drawing_area();
         root.fill(&WHITE).map_err(e)?;
         match name {
             "success_map.svg" => success_map(&root, s)?,
             "failure_modes.svg" => failure_modes(&root, s)?,
             "margins.svg" => margins(&root, s, hist)?,
-            "sizing.svg" => sizing(&root, s)?,
+            "sizing.svg" => sizing::draw(&root, s)?,
             _ => return Err(format!("plot: unknown figure {name}").into()),
         }
         root.present().map_err(e)?;
@@ -254,6 +256,108 @@ where
     Ok(())
 }
 
+/// 20 categorical colours for the failure modes: Kelly's (1965) "twenty-two
+/// colours of maximum contrast" without white and black (K. L. Kelly, Color
+/// Engineering 3(6)), ordered so that the landing's frequent modes (the wind
+/// limit `w20_m_s` grey, `sink_rate_m_s` red, `dz_m` blue, `dpitch_rad`
+/// light blue) differ most. A 21st and later mode repeats a colour with a
+/// black outline.
+pub const CATEGORICAL: [RGBColor; 20] = [
+    RGBColor(0x84, 0x84, 0x82), // grey
+    RGBColor(0xF3, 0xC3, 0x00), // yellow
+    RGBColor(0x87, 0x56, 0x92), // purple
+    RGBColor(0xF3, 0x84, 0x00), // orange
+    RGBColor(0xBE, 0x00, 0x32), // red
+    RGBColor(0x00, 0x67, 0xA5), // blue
+    RGBColor(0x00, 0x88, 0x56), // green
+    RGBColor(0xA1, 0xCA, 0xF1), // light blue
+    RGBColor(0xE6, 0x8F, 0xAC), // purplish pink
+    RGBColor(0x88, 0x2D, 0x17), // reddish brown
+    RGBColor(0x8D, 0xB6, 0x00), // yellow green
+    RGBColor(0x60, 0x4E, 0x97), // violet
+    RGBColor(0xC2, 0xB2, 0x80), // buff
+    RGBColor(0xF9, 0x93, 0x79), // yellowish pink
+    RGBColor(0xF6, 0xA6, 0x00), // orange yellow
+    RGBColor(0xB3, 0x44, 0x6C), // purplish red
+    RGBColor(0xDC, 0xD3, 0x00), // greenish yellow
+    RGBColor(0x65, 0x45, 0x22), // yellowish brown
+    RGBColor(0xE2, 0x58, 0x22), // reddish orange
+    RGBColor(0x2B, 0x3D, 0x26), // olive green
+];
+
+/// Width of a figure [px]: failure_modes.svg grows with the sea states
+/// (about 20 px per bar beside its legend), sizing.svg has three panels
+/// (1500 px), the others are 1100 px.
+pub fn figure_width(name: &str, s: &Summary) -> u32 {
+    match name {
+        "failure_modes.svg" => (340 + 20 * s.conditions.len() as u32).clamp(1100, 3000),
+        "sizing.svg" => 1500,
+        _ => 1100,
+    }
+}
+
+/// The failure modes to draw, in a fixed order (the criteria, then any other
+/// first-failed name, e.g. `approach_wind`, sorted), each with its colour
+/// index in [`CATEGORICAL`] by that order and its total count; modes that
+/// never failed first are left out.
+pub fn failure_mode_list(s: &Summary) -> Vec<(String, usize, u64)> {
+    let mut names: Vec<String> = s.criteria.clone();
+    let mut extra: Vec<String> = s
+        .conditions
+        .iter()
+        .flat_map(|c| c.first_failed.keys())
+        .filter(|k| !s.criteria.contains(k))
+        .cloned()
+        .collect();
+    extra.sort();
+    extra.dedup();
+    names.extend(extra);
+    names
+        .into_iter()
+        .enumerate()
+        .filter_map(|(i, k)| {
+            let n: u64 = s
+                .conditions
+                .iter()
+                .map(|c| c.first_failed.get(&k).copied().unwrap_or(0))
+                .sum();
+            (n > 0).then_some((k, i, n))
+        })
+        .collect()
+}
+
+/// A legend of coloured bars drawn on `area` (outside any chart) from its
+/// top-left corner (`x`, `y`) [px], one entry per `row_px`: colour, black
+/// outline (a colour repeated past [`CATEGORICAL`]'s 20), text.
+fn bar_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    (x, y): (i32, i32),
+    row_px: i32,
+    items: &[(RGBColor, bool, String)],
+) -> Res
+where
+    DB::ErrorType: 'static,
+{
+    use plotters::style::text_anchor::{HPos, Pos, VPos};
+    let font = ("sans-serif", 13).into_font().color(&BLACK);
+    for (i, (c, outline, text)) in items.iter().enumerate() {
+        let yc = y + row_px * i as i32 + row_px / 2;
+        let r = [(x + 2, yc - 6), (x + 18, yc + 6)];
+        area.draw(&Rectangle::new(r, c.filled())).map_err(e)?;
+        if *outline {
+            area.draw(&Rectangle::new(r, BLACK.stroke_width(2)))
+                .map_err(e)?;
+        }
+        area.draw(&Text::new(
+            text.clone(),
+            (x + 28, yc),
+            font.clone().pos(Pos::new(HPos::Left, VPos::Center)),
+        ))
+        .map_err(e)?;
+    }
+    Ok(())
+}
+
 fn failure_modes<DB: DrawingBackend>(
     root: &DrawingArea<DB, plotters::coord::Shift>,
     s: &Summary,
@@ -261,6 +365,7 @@ fn failure_modes<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
+    use plotters::style::text_anchor::{HPos, Pos, VPos};
     let n = s.conditions.len();
     let max = s
         .conditions
@@ -269,19 +374,17 @@ where
         .max()
         .unwrap_or(0)
         .max(1) as f64;
-    let mut ch = ChartBuilder::on(root)
-        .caption(
-            format!(
+    let root = root
+        .titled(
+            &format!(
                 "Failure modes by sea state (first failed criterion) — {}",
                 s.scenario
             ),
             ("sans-serif", 18),
         )
-        .margin(15)
-        .x_label_area_size(70)
-        .y_label_area_size(60)
-        .build_cartesian_2d(-0.5..(n as f64 - 0.5), 0.0..max * 1.1)
         .map_err(e)?;
+    let (w, _) = root.dim_in_pixel();
+    let (chart_area, legend_area) = root.split_horizontally(w.saturating_sub(290));
     let labels: Vec<String> = s
         .conditions
         .iter()
@@ -294,50 +397,78 @@ where
             )
         })
         .collect();
+    let label_px = 10 + 7 * labels.iter().map(|l| l.len()).max().unwrap_or(4) as u32;
+    let mut ch = ChartBuilder::on(&chart_area)
+        .margin(15)
+        .x_label_area_size(label_px + 30)
+        .y_label_area_size(60)
+        .build_cartesian_2d(-0.5..(n as f64 - 0.5), 0.0..max * 1.05)
+        .map_err(e)?;
     ch.configure_mesh()
         .x_desc("sea state (Hs [m] / Tp [s]; T = take-off)")
         .y_desc("failed samples [count]")
-        .x_labels(n.min(40))
-        .x_label_formatter(&|x| {
-            let i = x.round();
-            if (x - i).abs() < 1e-6 && i >= 0.0 && (i as usize) < labels.len() {
-                labels[i as usize].clone()
-            } else {
-                String::new()
-            }
-        })
+        .x_labels(0)
         .disable_x_mesh()
         .draw()
         .map_err(e)?;
-    let mut base = vec![0.0; n];
-    for (k, crit) in s.criteria.iter().enumerate() {
-        let col = PALETTE[k % PALETTE.len()];
-        let bars: Vec<_> = s
-            .conditions
-            .iter()
-            .enumerate()
-            .filter_map(|(i, c)| {
-                let v = *c.first_failed.get(crit).unwrap_or(&0) as f64;
-                (v > 0.0).then(|| {
-                    let r = Rectangle::new(
-                        [(i as f64 - 0.35, base[i]), (i as f64 + 0.35, base[i] + v)],
-                        col.filled(),
-                    );
-                    base[i] += v;
-                    r
-                })
-            })
-            .collect();
-        ch.draw_series(bars)
-            .map_err(e)?
-            .label(crit.clone())
-            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], col.filled()));
+    // every sea state's label, vertical (reading upwards), hanging from the axis
+    let font = ("sans-serif", 12)
+        .into_font()
+        .transform(FontTransform::Rotate270)
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Right, VPos::Center));
+    let (ox, oy) = chart_area.get_base_pixel();
+    for (i, l) in labels.iter().enumerate() {
+        let (px, py) = ch.backend_coord(&(i as f64, 0.0));
+        chart_area
+            .draw(&Text::new(l.clone(), (px - ox, py - oy + 6), font.clone()))
+            .map_err(e)?;
+        chart_area
+            .draw(&PathElement::new(
+                vec![(px - ox, py - oy), (px - ox, py - oy + 4)],
+                BLACK.stroke_width(1),
+            ))
+            .map_err(e)?;
     }
-    ch.configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
+    let modes = failure_mode_list(s);
+    let colour = |i: usize| (CATEGORICAL[i % CATEGORICAL.len()], i >= CATEGORICAL.len());
+    let mut base = vec![0.0; n];
+    for (crit, ci, _) in &modes {
+        let (col, outline) = colour(*ci);
+        let mut bars = Vec::new();
+        for (i, c) in s.conditions.iter().enumerate() {
+            let v = *c.first_failed.get(crit).unwrap_or(&0) as f64;
+            if v > 0.0 {
+                let r = [(i as f64 - 0.38, base[i]), (i as f64 + 0.38, base[i] + v)];
+                bars.push(Rectangle::new(r, col.filled()));
+                if outline {
+                    bars.push(Rectangle::new(r, BLACK.stroke_width(1)));
+                }
+                base[i] += v;
+            }
+        }
+        ch.draw_series(bars).map_err(e)?;
+    }
+    let not_attempted = |k: &str| super::offshore::not_attempted_reason(k).is_some();
+    let mut items: Vec<(RGBColor, bool, String)> = vec![];
+    // top of the stack first, as the bars read
+    for (crit, ci, total) in modes.iter().rev() {
+        let (col, outline) = colour(*ci);
+        let why = if not_attempted(crit) {
+            ", not attempted"
+        } else {
+            ""
+        };
+        items.push((col, outline, format!("{crit} ({total}{why})")));
+    }
+    legend_area
+        .draw(&Text::new(
+            "first failed (total count), top of the stack first",
+            (0, 30),
+            ("sans-serif", 13).into_font().color(&BLACK),
+        ))
         .map_err(e)?;
+    bar_legend(&legend_area, (0, 50), 22, &items)?;
     Ok(())
 }
 
@@ -384,148 +515,5 @@ where
         )))
         .map_err(e)?;
     }
-    Ok(())
-}
-
-fn sizing<DB: DrawingBackend>(root: &DrawingArea<DB, plotters::coord::Shift>, s: &Summary) -> Res
-where
-    DB::ErrorType: 'static,
-{
-    let target = s
-        .conditions
-        .first()
-        .map(|c| c.sizing.target_success)
-        .unwrap_or(0.99);
-    let root = root
-        .titled(
-            &format!(
-                "Offshore sizing for P(success) ≥ {target} per sea state — {}",
-                s.scenario
-            ),
-            ("sans-serif", 18),
-        )
-        .map_err(e)?;
-    let (left, right) = root.split_horizontally(550);
-    let hmax = s.conditions.iter().map(|c| c.hs_m).fold(0.0, f64::max) * 1.1 + 0.1;
-    let rails: Vec<f64> = s
-        .conditions
-        .iter()
-        .filter_map(|c| c.sizing.rail_needed_m)
-        .collect();
-    let has = |op: &str| s.conditions.iter().any(|c| c.operation == op);
-    let mut refs = Vec::new();
-    if has("landing") {
-        refs.push((s.paper_rail_landing_m, "paper L_l", PALETTE[1]));
-        refs.push((
-            s.model_fixed_ground_landing_m,
-            "this model, fixed ground L_l",
-            PALETTE[2],
-        ));
-    }
-    if has("takeoff") {
-        refs.push((s.paper_rail_takeoff_m, "paper L_t", PALETTE[4]));
-        refs.push((
-            s.model_fixed_ground_takeoff_m,
-            "this model, fixed ground L_t",
-            PALETTE[5],
-        ));
-    }
-    let ymax = rails
-        .iter()
-        .copied()
-        .chain(refs.iter().map(|r| r.0))
-        .fold(0.0, f64::max)
-        * 1.15;
-    let mut ch = ChartBuilder::on(&left)
-        .caption(
-            "rail length needed (stop within the rail)",
-            ("sans-serif", 14),
-        )
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(55)
-        .build_cartesian_2d(0.0..hmax, 0.0..ymax)
-        .map_err(e)?;
-    ch.configure_mesh()
-        .x_desc("significant wave height Hs [m]")
-        .y_desc("rail length [m]")
-        .draw()
-        .map_err(e)?;
-    for (op, col) in [("landing", PALETTE[0]), ("takeoff", PALETTE[3])] {
-        if !has(op) {
-            continue;
-        }
-        ch.draw_series(
-            s.conditions
-                .iter()
-                .filter(|c| c.operation == op)
-                .filter_map(|c| {
-                    c.sizing
-                        .rail_needed_m
-                        .map(|r| Circle::new((c.hs_m, r), 4, col.filled()))
-                }),
-        )
-        .map_err(e)?
-        .label(format!("{op}: needed (one point per sea state)"))
-        .legend(move |(x, y)| Circle::new((x + 10, y), 4, col.filled()));
-    }
-    for (v, name, col) in refs {
-        ch.draw_series(std::iter::once(PathElement::new(
-            vec![(0.0, v), (hmax, v)],
-            col.stroke_width(2),
-        )))
-        .map_err(e)?
-        .label(format!("{name} ({v:.1} m)"))
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2)));
-    }
-    ch.configure_series_labels()
-        .position(SeriesLabelPosition::LowerRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
-        .map_err(e)?;
-    let wins: Vec<f64> = s
-        .conditions
-        .iter()
-        .filter_map(|c| c.sizing.window_needed_s)
-        .collect();
-    let wmax = wins.iter().copied().fold(s.t_sync_s, f64::max) * 1.3;
-    let mut ch = ChartBuilder::on(&right)
-        .caption(
-            "synchronisation window needed (from its opening)",
-            ("sans-serif", 14),
-        )
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(55)
-        .build_cartesian_2d(0.0..hmax, 0.0..wmax)
-        .map_err(e)?;
-    ch.configure_mesh()
-        .x_desc("significant wave height Hs [m]")
-        .y_desc("window [s]")
-        .draw()
-        .map_err(e)?;
-    ch.draw_series(s.conditions.iter().filter_map(|c| {
-        c.sizing
-            .window_needed_s
-            .map(|w| Circle::new((c.hs_m, w), 4, PALETTE[0].filled()))
-    }))
-    .map_err(e)?
-    .label("needed (reached inside the simulated window)")
-    .legend(|(x, y)| Circle::new((x + 10, y), 4, PALETTE[0].filled()));
-    let t = s.t_sync_s;
-    ch.draw_series(std::iter::once(PathElement::new(
-        vec![(0.0, t), (hmax, t)],
-        PALETTE[1].stroke_width(2),
-    )))
-    .map_err(e)?
-    .label(format!("simulated window t_sync = {t} s (paper 0.2 s)"))
-    .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], PALETTE[1].stroke_width(2)));
-    ch.configure_series_labels()
-        .position(SeriesLabelPosition::LowerRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
-        .map_err(e)?;
     Ok(())
 }
