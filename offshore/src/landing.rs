@@ -261,10 +261,22 @@ fn simulate(
 /// The landing loop: the aircraft (its wind, its navigation sensor) and the
 /// carriage side `ctl`, whatever its motion source.
 pub(crate) fn fly<S: RigidMotionSource>(
+    ctl: LandingController<S>,
+    inp: &LandingInputs,
+    seed: u64,
+    want_trace: bool,
+) -> Result<(LandingRecord, Vec<TraceRow>), OffshoreError> {
+    fly_observed(ctl, inp, seed, want_trace, |_, _| {})
+}
+
+/// [`fly`], calling `observe` with the controller and the wind after each
+/// step's [`LandingController::control`] (tests).
+pub(crate) fn fly_observed<S: RigidMotionSource>(
     mut ctl: LandingController<S>,
     inp: &LandingInputs,
     seed: u64,
     want_trace: bool,
+    mut observe: impl FnMut(&LandingController<S>, &elektrail_aircraft::Wind),
 ) -> Result<(LandingRecord, Vec<TraceRow>), OffshoreError> {
     let seeds = Seeds::split(seed);
     let c = inp.coupling;
@@ -305,10 +317,29 @@ pub(crate) fn fly<S: RigidMotionSource>(
         let t1 = t + h;
         let attached = ctl.attached();
         let fix = nav.measured(t).map(|m| NavFix::at(&m, t));
-        // the carriage side: planning, carriage, actuators (air at t)
+        // the turbulence drawn to t1 first (review 8 F5): the carriage reads
+        // the air at its advance's midpoint, up to t1, and the wind answers
+        // a time past its newest grid sample with that sample. Drawn with
+        // the free aircraft's airspeed and height at t, as
+        // `approach::advance_aircraft` draws them (which then draws nothing):
+        // the same realisation. With the aircraft on the carriage and no
+        // shadow flying (after the window) with those of the carried
+        // aircraft at the carriage's last advance (before: not drawn at all,
+        // the carriage held the last sample through the deceleration).
+        let drawn_for = if attached { shadow.as_ref() } else { Some(&ac) };
+        let (v_air, z_air) = match (drawn_for, ctl.carriage_air()) {
+            (Some(a), _) => (a.state().airspeed, a.state().pos.z),
+            (None, Some(c)) => c.carried_airspeed_and_height(),
+            (None, None) => (ac.state().airspeed, ac.state().pos.z),
+        };
+        wind.advance_to(t1.max(wind.time()), v_air, z_air)
+            .map_err(OffshoreError::Refused)?;
+        // the carriage side: planning (air at t), carriage (air at its
+        // advance's midpoint), actuators
         if !ctl.control(h, fix, &wind)? {
             break;
         }
+        observe(&ctl, &wind);
         // --- the aircraft (free, or the shadow after capture) ---
         let free_ac: Option<&mut Aircraft> = if attached {
             shadow.as_mut()
@@ -439,6 +470,84 @@ mod tests {
             }
         }
         assert!(n_after > 10, "{n_after} rows after the window");
+    }
+
+    /// Review 8 F5: the carriage read the air at its advance's midpoint
+    /// before the wind had been drawn past the step's start, so beyond the
+    /// newest grid sample it got that sample held (review 8: rms 0.077 m/s
+    /// headwind error; measured with this test on the old order, 40 seeds,
+    /// the reads checked here: rms 0.028 m/s, max 0.50 m/s, rms 0.055 m/s
+    /// over those past that sample), and after the window, with the
+    /// aircraft carried and no shadow flying, the wind was not advanced at
+    /// all (those reads are never checked on the old order). Now the
+    /// turbulence is drawn to the step's end first: every headwind the
+    /// carriage is given equals the wind's value at that instant and place
+    /// as the wind answers it once drawn well past it (linear between its
+    /// grid samples), also where the instant lies past the first grid point
+    /// after the step's start, in the window and after it.
+    #[test]
+    fn the_carriage_reads_the_air_where_the_wind_is_drawn() {
+        let mut sea = wave_motion::PlatformMotionConfig::preset(
+            2.0,
+            8.0,
+            wave_motion::PlatformPreset::SemiSub,
+            0,
+        )
+        .unwrap();
+        sea.rail.x_m = 0.0;
+        sea.rail.z_m = 5.0;
+        let inp = LandingInputs {
+            sea: Some(sea),
+            wind: elektrail_aircraft::WindConfig {
+                turbulence: Some(elektrail_aircraft::DrydenConfig::default()),
+                ..elektrail_aircraft::WindConfig::steady(8.0, 0.0)
+            },
+            ..LandingInputs::default()
+        };
+        let grid = elektrail_aircraft::TURBULENCE_GRID_S;
+        let (mut checked, mut beyond, mut carried, mut captures, mut behind) = (0, 0, 0, 0, 0);
+        for seed in 0..4 {
+            // (instant, place, headwind given, past the grid point after the
+            // step's start, carried after the window)
+            let mut pending: Vec<(f64, Vector3<f64>, f64, bool, bool)> = Vec::new();
+            let mut last_t = f64::NAN;
+            let ctl = LandingController::new(inp.clone(), seed, false).unwrap();
+            let (rec, _) = fly_observed(ctl, &inp, seed, false, |c, w| {
+                let t = c.time();
+                behind += usize::from(w.time() <= t);
+                pending.retain(|&(tm, pos, hw, past, after)| {
+                    if w.time() < tm + 2.0 * grid {
+                        return true;
+                    }
+                    let want = -w.velocity_at(tm, &pos).x;
+                    assert_eq!(hw, want, "seed {seed}: headwind at {tm} s");
+                    checked += 1;
+                    beyond += usize::from(past);
+                    carried += usize::from(after);
+                    false
+                });
+                if let Some(a) = c.carriage_air().filter(|a| a.t_s != last_t) {
+                    last_t = a.t_s;
+                    let hw = c.carriage_inputs().env.headwind;
+                    assert_eq!(hw, -a.air.x);
+                    let first_after_t = (t / grid - 1e-6).ceil() * grid;
+                    let past = a.t_s > first_after_t + 1e-9;
+                    let after = c.attached() && !c.window_open();
+                    pending.push((a.t_s, a.pos, hw, past, after));
+                }
+            })
+            .unwrap();
+            captures += usize::from(rec.capture_time_s.is_some());
+        }
+        eprintln!("{checked} headwinds checked, {beyond} past the grid point after the step's start, {carried} carried after the window");
+        assert_eq!(behind, 0, "steps whose wind was not drawn past their start");
+        assert!(checked > 250, "{checked} headwinds checked");
+        assert!(
+            beyond > 100,
+            "{beyond} read past the step start's grid point"
+        );
+        assert!(carried > 50, "{carried} read carried after the window");
+        assert!(captures >= 3, "{captures} captures");
     }
 
     /// Harden (issue 13 leftovers, closing note 4): trace rows before the

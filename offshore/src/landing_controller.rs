@@ -8,8 +8,11 @@
 //! ([`LandingController::step`], or its two halves) takes
 //! * the navigation fix at `t` ([`NavFix`]: the latest measurement
 //!   extrapolated over its age, as the synchronisation uses it),
-//! * the air velocity field at `t` ([`AirVelocity`]: the planner uses the
-//!   headwind at frame A's origin, the carriage the headwind at the interface),
+//! * the air velocity field ([`AirVelocity`]: the planner uses the headwind
+//!   at frame A's origin at `t`, the carriage the headwind at the interface
+//!   at the midpoint of its advance, which ends at `t + h`: the field must
+//!   answer up to `t + h` — `land` draws the turbulence to `t + h` before the
+//!   step, ElektRail.fmu's landing mode holds its headwind input),
 //! * the platform's rigid motion at its reference point ([`RigidMotionSource`]:
 //!   the landing's deck sampler, or the motion an FMU master passes in),
 //! * the true aircraft state at `t + h` (the free aircraft; after a capture
@@ -483,6 +486,30 @@ fn trace_phase(run: Option<&Run>) -> TracePhase {
     }
 }
 
+/// Where and when the carriage read the air at its last advance (the
+/// advance's midpoint, [`LandingController::carriage_air`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CarriageAir {
+    /// The instant read [s] (the midpoint of the carriage's advance).
+    pub t_s: f64,
+    /// The interface point then (frame A) [m].
+    pub pos: Vector3<f64>,
+    /// Its velocity (frame A) [m/s].
+    pub vel: Vector3<f64>,
+    /// The air velocity read there (frame A) [m/s]; the carriage's headwind
+    /// is minus its x.
+    pub air: Vector3<f64>,
+}
+
+impl CarriageAir {
+    /// The airspeed [m/s] and height (frame A) [m] of an aircraft carried at
+    /// the interface point: what its turbulence samples are drawn with once
+    /// no free aircraft flies (`land` after the window with the aircraft on).
+    pub fn carried_airspeed_and_height(&self) -> (f64, f64) {
+        ((self.vel - self.air).norm(), self.pos.z)
+    }
+}
+
 /// The steppable landing controller (module docs). `S` is where the
 /// platform's rigid motion comes from: the landing's [`DeckSampler`]
 /// (synthesised from the sea and the seed), or [`ExtrapolatedMotion`] /
@@ -558,6 +585,8 @@ pub struct LandingController<S: RigidMotionSource = DeckSampler> {
     grid0: GridStart,
     /// The carriage's inputs at its last advance (for outputs).
     carriage_inputs: Inputs,
+    /// Where and when the carriage read the air at its last advance.
+    carriage_air: Option<CarriageAir>,
     /// At the last judged instant: the deck at the carriage and the interface.
     dk1: DeckPoint,
     ifn1: InterfaceNow,
@@ -686,6 +715,7 @@ impl<S: RigidMotionSource> LandingController<S> {
             last_fix: None,
             grid0: GridStart::default(),
             carriage_inputs: Inputs::default(),
+            carriage_air: None,
             dk1: DeckPoint::default(),
             deck_known: false,
             ifn1: InterfaceNow::default(),
@@ -797,7 +827,9 @@ impl<S: RigidMotionSource> LandingController<S> {
 
     /// The first half of a step `t → t + h` (`t` = [`Self::time`]): the
     /// release planning, the carriage and the actuators, from the navigation
-    /// fix at `t` and the air at `t`. `false`: the landing is aborted (no
+    /// fix at `t` and the air (at `t` for the planning, at the midpoint of
+    /// the carriage's advance, before `t + h`, for the carriage: `air` must
+    /// know it, [`Self::carriage_air`]). `false`: the landing is aborted (no
     /// stroke plan) and must not be stepped further. The caller then advances
     /// the aircraft over the same step and calls [`Self::judge`].
     pub fn control(
@@ -969,6 +1001,12 @@ impl<S: RigidMotionSource> LandingController<S> {
                 let (rmm, dm) = plat.at(tm, r.y[0] + 0.5 * span * r.y[1], r.y[1]);
                 let im = interface_now(&dm, &g0.ifs, cradle_pitch);
                 let w_if = air.velocity_at(tm, &im.pos);
+                self.carriage_air = Some(CarriageAir {
+                    t_s: tm,
+                    pos: im.pos,
+                    vel: im.vel,
+                    air: w_if,
+                });
                 let mut env = Environment {
                     pitch: dm.rail.pitch_rad,
                     accel_along: dm.rail.accel_along,
@@ -1269,6 +1307,15 @@ impl<S: RigidMotionSource> LandingController<S> {
     /// The carriage's inputs (deck, headwind, tether, motor) at its last advance.
     pub fn carriage_inputs(&self) -> &Inputs {
         &self.carriage_inputs
+    }
+
+    /// Where and when the carriage read the air at its last advance (`None`
+    /// before the first): the instant is the advance's midpoint, up to half
+    /// an advance's span before the end of the step that advanced it (the
+    /// air at that instant must be known when [`Self::control`] runs: `land`
+    /// draws the turbulence to the step's end first).
+    pub fn carriage_air(&self) -> Option<&CarriageAir> {
+        self.carriage_air.as_ref()
     }
 
     /// The capture time so far [s].
