@@ -550,6 +550,60 @@ mod tests {
         assert!(captures >= 3, "{captures} captures");
     }
 
+    /// Review 8 F4: the fine window steps began `dt_rail_s` before the
+    /// predicted window start, at the first grid point at or after it, so at
+    /// `dt_rail_s` < `dt_s` the window opened inside a coarse 20 ms step on
+    /// most seeds (77 % at 5 ms, semisub windy): `dt_rail_s` changed the
+    /// window's coupling (tracker, judging, aircraft steps), not only the
+    /// carriage's integration. Now they begin `Coupling::fine_lead_s` (at
+    /// least 2 `dt_s`) before it: at every `dt_rail_s` the window opens
+    /// inside the fine steps.
+    #[test]
+    fn the_window_opens_inside_the_fine_steps_at_every_rail_step() {
+        for (hs, preset) in [
+            (2.0, wave_motion::PlatformPreset::SemiSub),
+            (4.0, wave_motion::PlatformPreset::Barge),
+        ] {
+            let mut sea = wave_motion::PlatformMotionConfig::preset(hs, 8.0, preset, 0).unwrap();
+            sea.rail.x_m = 0.0;
+            sea.rail.z_m = 5.0;
+            for dt_rail_s in [0.005, 0.01, 0.02, 0.05] {
+                let mut inp = LandingInputs {
+                    sea: Some(sea.clone()),
+                    wind: elektrail_aircraft::WindConfig {
+                        turbulence: Some(elektrail_aircraft::DrydenConfig::default()),
+                        ..elektrail_aircraft::WindConfig::steady(8.0, 0.0)
+                    },
+                    ..LandingInputs::default()
+                };
+                inp.coupling.dt_rail_s = dt_rail_s;
+                let mut windows = 0;
+                for seed in 0..12 {
+                    let mut first_fine = f64::INFINITY;
+                    let ctl = LandingController::new(inp.clone(), seed, false).unwrap();
+                    let (rec, _) = fly_observed(ctl, &inp, seed, false, |c, _| {
+                        let t = c.time();
+                        if t >= c.schedule().fine_from_s - 1e-12 {
+                            first_fine = first_fine.min(t);
+                        }
+                    })
+                    .unwrap();
+                    let Some(ws) = rec.window_start_s else {
+                        continue;
+                    };
+                    windows += 1;
+                    assert!(
+                        ws >= first_fine,
+                        "Hs {hs} dt_rail_s {dt_rail_s} seed {seed}: window at {ws} s, \
+                         fine steps from {first_fine} s"
+                    );
+                    assert!(ws - first_fine <= inp.coupling.fine_lead_s() + 0.02);
+                }
+                assert!(windows >= 10, "{windows} windows");
+            }
+        }
+    }
+
     /// Harden (issue 13 leftovers, closing note 4): trace rows before the
     /// release showed the deck at rest. Now they show the deck at the
     /// waiting carriage, from a copy of the platform the landing never

@@ -558,7 +558,8 @@ pub struct LandingController<S: RigidMotionSource = DeckSampler> {
     wave_off_t: Option<f64>,
     wave_off_clearance: Option<f64>,
     replanned: bool,
-    /// Fine steps from shortly before the predicted window start to its end.
+    /// Fine steps from shortly before the predicted window start
+    /// ([`crate::Coupling::fine_lead_s`] before it) to its end.
     fine_from: f64,
 
     /// The landing's own step grid ([`Self::step_size`] from each grid point):
@@ -979,7 +980,7 @@ impl<S: RigidMotionSource> LandingController<S> {
                 r.carry_step = true;
                 self.release_time = Some(t0);
                 let t_stroke = self.plan.map_or(0.0, |pl| pl.t_stroke_s);
-                self.fine_from = t0 + t_stroke - c.dt_rail_s;
+                self.fine_from = t0 + t_stroke - c.fine_lead_s();
                 self.run = Some(r);
                 self.pending_release = None;
             }

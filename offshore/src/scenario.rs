@@ -77,7 +77,9 @@ pub struct Coupling {
     /// Coupling step inside the synchronisation window [s].
     pub dt_window_s: f64,
     /// Carriage coupling step outside the window [s] (deck and wind held at
-    /// the interval's midpoint).
+    /// the interval's midpoint); also the carriage integrator's largest
+    /// step, the coupling step after the window and, when longer than
+    /// 2 `dt_s`, the fine steps' lead ([`Self::fine_lead_s`]).
     pub dt_rail_s: f64,
     /// Relative (and absolute) tolerance of the carriage integrator.
     /// Default 1e-4 (assumed, from a convergence study against rtol 1e-10:
@@ -262,7 +264,7 @@ pub const PLAN_LEAD_S: f64 = 2.0;
 pub const PLANNED_SPAN_S: f64 = PLAN_LEAD_S + 2.0;
 
 /// Margin on the span of a landing's fine window steps `dt_window_s` [s]
-/// beyond `dt_rail_s` + `t_sync` (assumed; measured 0.229–0.244 s in all,
+/// beyond [`Coupling::fine_lead_s`] (`dt_rail_s` at the defaults) + `t_sync` (assumed; measured 0.229–0.244 s in all,
 /// for 0.25 s of dt_rail + t_sync at the defaults).
 pub const FINE_SPAN_MARGIN_S: f64 = 1.0;
 
@@ -465,6 +467,26 @@ pub(crate) fn steps_beyond_the_stop_span(
 pub const MAX_DECK_COMPONENT_SAMPLES: f64 = 1e10;
 
 impl Coupling {
+    /// How long before the predicted window start the fine window steps
+    /// `dt_window_s` begin [s]: `dt_rail_s`, at least 2 `dt_s`. They begin
+    /// at the first grid point at or after that instant, up to one `dt_s`
+    /// later, so at least one `dt_s` before the predicted window start: the
+    /// margin for the prediction's error (window start − predicted
+    /// measured within ±1.1 ms semisub windy, ±8.7 ms barge Hs 2 m, ±16 ms
+    /// barge Hs 4 m, 2000 seeds each; one `dt_s`, 20 ms by default, is
+    /// assumed enough) — a window opening inside a coarse step would run
+    /// its first part at the coarse coupling (the motor tracker first
+    /// commanded at that step's end, the capture judged only there, the
+    /// aircraft and the actuators at `dt_s`). Until 24 Dec 2026 `dt_rail_s`
+    /// alone, which at `dt_rail_s` < `dt_s` opened 77 % of semisub windy
+    /// windows inside a 20 ms step (`dt_rail_s` 0.005) and made `dt_rail_s`
+    /// change the window's coupling, not only the carriage's integration
+    /// (review 8 F4; docs/offshore-landing.md "Numerics"). At the defaults
+    /// (0.05 s ≥ 2 × 0.02 s) unchanged.
+    pub fn fine_lead_s(&self) -> f64 {
+        self.dt_rail_s.max(2.0 * self.dt_s)
+    }
+
     /// Upper bound of a landing's coupling steps with a synchronisation
     /// window of `t_sync_s` [s], by what its schedule ([`Self::step_at`])
     /// does. The approach (`dt_approach_s`, until the first plan) and the
@@ -473,7 +495,8 @@ impl Coupling {
     /// the rail takes its longest span and the approach the rest, else the
     /// approach all of `t_max_s` (the most steps either way). The planned
     /// steps `dt_s` over [`PLANNED_SPAN_S`]; the fine steps `dt_window_s`
-    /// over `dt_rail_s` + `t_sync_s` + [`FINE_SPAN_MARGIN_S`]; each span
+    /// over [`Self::fine_lead_s`] + `t_sync_s` + [`FINE_SPAN_MARGIN_S`]
+    /// (`dt_rail_s` + … until 24 Dec 2026, the lead then); each span
     /// within `t_max_s`; `t_max_s` over the smallest step + 2 if lower. (Was
     /// `t_max_s` over the smallest step alone, which refused legitimate
     /// fine-window runs, 1e-4 s window steps at `t_max_s` 120 s; then the
@@ -498,7 +521,7 @@ impl Coupling {
         parts.push(StepPart {
             step: "dt_window_s",
             dt_s: self.dt_window_s,
-            span_s: (rail + t_sync_s + FINE_SPAN_MARGIN_S).min(t),
+            span_s: (self.fine_lead_s() + t_sync_s + FINE_SPAN_MARGIN_S).min(t),
         });
         StepBound {
             parts,
@@ -1249,7 +1272,7 @@ mod tests {
             e.contains("`coupling.t_max_s` = 120000")
                 && e.contains("steps of dt_approach_s (≤ dt_rail_s) = 0.0001 s over 120 s")
                 && e.contains("40000 steps of dt_s = 0.0001 s over 4 s")
-                && e.contains("12001 steps of dt_window_s = 0.0001 s over 1.2001 s")
+                && e.contains("12002 steps of dt_window_s = 0.0001 s over 1.2002 s")
                 && e.contains("<= 1e6 steps"),
             "{e}"
         );
@@ -1297,7 +1320,9 @@ mod tests {
         let b = c.landing_steps(0.2);
         let rail = (STOP_SPAN_S / 1e-4).ceil();
         let approach = ((120.0 - STOP_SPAN_S) / c.dt_approach_s).ceil();
-        let window = ((1e-4 + 0.2 + FINE_SPAN_MARGIN_S) / 0.005).ceil();
+        // the fine steps from 2 dt_s (> dt_rail_s here) before the window
+        assert_eq!(c.fine_lead_s(), 0.04);
+        let window = ((0.04 + 0.2 + FINE_SPAN_MARGIN_S) / 0.005).ceil();
         assert_eq!(
             b.total(),
             rail + approach + 200.0 + window,
