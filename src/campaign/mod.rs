@@ -3,7 +3,8 @@
 //! it fail, what operability does that give, and what rail and window does a
 //! target success rate need.
 //!
-//! * [`scenario`]: the TOML scenario (and the embedded default), validated with file/line/field errors.
+//! * [`scenario`]: the TOML scenario (and the embedded default), validated with file/line/field errors;
+//!   [`platform`]: its platform, a preset or an RAO table file (recorded in campaign.json).
 //! * [`site`]: a joint wind–Hs–Tp site model (Li, Gao & Moan 2013) discretised to a scatter diagram.
 //! * [`plan`]: conditions, samples and chunks; [`seed`]: per-sample seeds from the master seed and index.
 //! * [`evaluator`]: the one-sample interface the campaign is generic over; [`offshore`]: the real one (one coupled offshore landing per sample).
@@ -14,6 +15,7 @@ pub mod cpu;
 pub mod evaluator;
 pub mod offshore;
 pub mod plan;
+pub mod platform;
 pub mod plots;
 pub mod record;
 pub mod results;

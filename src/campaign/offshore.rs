@@ -6,15 +6,13 @@
 
 use std::collections::BTreeMap;
 
+use super::evaluator::{Condition, Evaluator, Operation, Outcome, Sample};
+use super::scenario::{Platform, Scenario};
 use elektrail_aircraft::{DrydenConfig, Shear, WindConfig};
 use elektrail_offshore::{
     land, launch, Criterion, LandingInputs, LandingRecord, LaunchInputs, LaunchRecord,
     OffshoreError,
 };
-use wave_motion::PlatformPreset;
-
-use super::evaluator::{Condition, Evaluator, Operation, Outcome, Sample};
-use super::scenario::Scenario;
 
 /// The campaign's own criterion, checked before a landing is attempted: the
 /// mean wind W₂₀ within the operational limit ([`Scenario::max_w20_m_s`]).
@@ -130,7 +128,7 @@ pub struct OffshoreEvaluator {
     /// scenario lands), then the take-off's not yet listed (if it takes off).
     criteria: Vec<String>,
     fixed_ground_stop_m: Option<f64>,
-    preset: PlatformPreset,
+    platform: Platform,
     rail_heading_deg: f64,
     turbulence: bool,
     shear_exponent: f64,
@@ -150,7 +148,6 @@ impl OffshoreEvaluator {
             params: s.params.clone(),
             ..LaunchInputs::default()
         };
-        let preset: PlatformPreset = s.platform.parse()?;
         let lands = s.operations.contains(&Operation::Landing);
         let mut criteria = vec![WIND_CRITERION.to_string()];
         if lands {
@@ -183,7 +180,7 @@ impl OffshoreEvaluator {
             base_takeoff,
             criteria,
             fixed_ground_stop_m,
-            preset,
+            platform: s.platform.clone(),
             rail_heading_deg: s.rail_heading_deg,
             turbulence: s.turbulence,
             shear_exponent: s.shear_exponent,
@@ -193,22 +190,30 @@ impl OffshoreEvaluator {
 
     /// The sea of one sample: the shared sea options (src/cli/sea.rs), the
     /// same configuration, defaults included, as `elektrail land|launch --hs
-    /// --tp --platform --rail-heading --seed`; `None` for Hs = 0 (fixed ground).
+    /// --tp --platform --rail-heading --seed` (an RAO table: `--rao-csv FILE
+    /// [--rao-mirror]` instead of `--platform`, the table read once when the
+    /// scenario was parsed); `None` for Hs = 0 (fixed ground).
     fn sea(
         &self,
         c: &Condition,
         s: &Sample,
     ) -> Result<Option<wave_motion::PlatformMotionConfig>, String> {
         if c.hs_m > 0.0 {
-            crate::cli::sea::SeaArgs {
+            let args = crate::cli::sea::SeaArgs {
                 hs: Some(c.hs_m),
                 tp: Some(c.tp_s),
-                platform: Some(self.preset.name().to_string()),
                 rail_heading: Some(self.rail_heading_deg),
                 seed: Some(s.seed),
                 ..Default::default()
+            };
+            match &self.platform {
+                Platform::Preset(p) => crate::cli::sea::SeaArgs {
+                    platform: Some(p.name().to_string()),
+                    ..args
+                }
+                .config(),
+                Platform::RaoCsv(t) => args.config_with_response(t.response.clone()),
             }
-            .config()
             .map_err(|e| e.message)
         } else {
             Ok(None)

@@ -60,10 +60,7 @@ impl Plan {
         let mut sea: Vec<SeaRow> = Vec::new();
         let mut un = Unsimulated::default();
         let mut has_occurrence = true;
-        let preset: wave_motion::PlatformPreset = s
-            .platform
-            .parse()
-            .unwrap_or(wave_motion::PlatformPreset::SemiSub);
+        let platform = &s.platform;
         match &s.sea {
             SeaStates::Site {
                 model,
@@ -77,7 +74,7 @@ impl Plan {
                 un.invalid_fit = d.invalid_mass;
                 let edges = Arc::new(d.wind_edges_m_s.clone());
                 for c in d.cells {
-                    let check = check_sea_state(c.hs_m, c.tp_s, preset);
+                    let check = check_sea_state(c.hs_m, c.tp_s, platform);
                     if check.is_err() {
                         un.outside_model_range += c.probability;
                     } else if c.probability < *min_probability {
@@ -111,7 +108,7 @@ impl Plan {
                         (None, WindSource::Site) => 0.0,
                     };
                     // validated by the scenario: only its warnings remain
-                    let w = check_sea_state(hs, tp, preset).unwrap_or_default();
+                    let w = check_sea_state(hs, tp, platform).unwrap_or_default();
                     sea.push((hs, tp, p, None, None, WindDist::Fixed(u), w));
                 }
             }

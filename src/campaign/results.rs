@@ -680,8 +680,12 @@ pub fn finalise(dir: &Path) -> Result<Summary, CliError> {
     let meta = d
         .read_meta()?
         .ok_or_else(|| format!("{}: no campaign.json", dir.display()))?;
-    let scenario = Scenario::parse(&meta.scenario_toml, "campaign.json scenario")
-        .map_err(|e| e.to_string())?;
+    let scenario = Scenario::parse_recorded(
+        &meta.scenario_toml,
+        "campaign.json scenario",
+        &meta.scenario_files,
+    )
+    .map_err(|e| e.to_string())?;
     let plan = Plan::new(&scenario);
     if meta.n_samples != plan.n_samples() || meta.n_conditions != plan.conditions.len() as u64 {
         return Err(format!(

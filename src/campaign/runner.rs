@@ -158,6 +158,7 @@ pub fn meta_for(text: &str, plan: &Plan, eval: &dyn Evaluator, shard: Shard) -> 
         format: FORMAT,
         elektrail_version: env!("CARGO_PKG_VERSION").to_string(),
         scenario_toml: text.to_string(),
+        scenario_files: Default::default(),
         n_conditions: plan.conditions.len() as u64,
         n_samples: plan.n_samples(),
         chunk_size: plan.chunk_size,
@@ -267,7 +268,7 @@ fn prepare(dir: &Dir, meta: &Meta, resume: bool) -> Result<(), CliError> {
         Some(old) if resume => {
             if old != *meta {
                 return Err(format!(
-                    "--resume: {} holds a different campaign (scenario, elektrail version, criteria or shard differ); use another --out",
+                    "--resume: {} holds a different campaign (scenario, its RAO file, elektrail version, criteria or shard differ); use another --out",
                     dir.0.display()
                 ).into());
             }
@@ -353,7 +354,10 @@ pub fn run(
     if plan.conditions.is_empty() {
         return Err("the scenario has no sea state to simulate (all cells below min_probability or outside the model range)".into());
     }
-    let meta = meta_for(text, &plan, eval, opts.shard);
+    let meta = Meta {
+        scenario_files: scenario.files(),
+        ..meta_for(text, &plan, eval, opts.shard)
+    };
     let dir = Dir(opts.out.clone());
     // complete before: results (unsharded) or the shard's mark; prepare
     // checks that it is this campaign

@@ -7,6 +7,8 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::evaluator::Operation;
+use super::platform::{Files, PlatformKey};
+pub use super::platform::{Platform, RaoCsv, MAX_RAO_CSV_BYTES};
 use super::site::LiGaoMoan;
 
 /// The embedded default scenario (`elektrail campaign` with no file): the
@@ -50,6 +52,10 @@ struct File {
     operation: Option<Spanned<String>>,
     #[serde(default)]
     platform: Option<Spanned<String>>,
+    #[serde(default)]
+    rao_csv: Option<Spanned<String>>,
+    #[serde(default)]
+    rao_mirror: Option<Spanned<bool>>,
     #[serde(default)]
     rail_heading_deg: Option<Spanned<f64>>,
     #[serde(default)]
@@ -173,8 +179,8 @@ pub struct Scenario {
     pub samples_per_sea_state: u64,
     pub chunk_size: u64,
     pub operations: Vec<Operation>,
-    /// Platform preset name (`barge`, `semisub`, `spar`).
-    pub platform: String,
+    /// The platform: a preset or an RAO table file.
+    pub platform: Platform,
     /// Heading of the rail axis relative to the mean wave direction [rad]
     /// (0 = waves travel along the rail's +x; π = head seas for a landing along +x).
     pub rail_heading_rad: f64,
@@ -269,18 +275,25 @@ impl Ctx<'_> {
 /// 1/25 for Tp ≥ 15 s) — a sea state that occurs at a site but is steeper
 /// than the RP's design range is simulated, flagged and recorded, not
 /// dropped — and significant roll/pitch above 10°.
+///
+/// On an RAO table (`rao_csv`) the same rules apply to the table's response,
+/// and the table's frequency coverage is checked as `land --rao-csv` checks
+/// it ([`crate::cli::sea::table_coverage_warning`], for the sea of seed 0 of
+/// the campaign's synthesis; the components' frequencies move a little with
+/// the seed): wave components above the table's last frequency get no
+/// response, a warning (`rao_coverage`), the sea state simulated and flagged.
 pub fn check_sea_state(
     hs: f64,
     tp: f64,
-    platform: wave_motion::PlatformPreset,
+    platform: &Platform,
 ) -> Result<Vec<wave_motion::validity::Finding>, (bool, String)> {
     // Memoised: the small-angle check integrates the response spectrum, and a
     // campaign checks each sea state when parsing, planning and finalising
     // (≈ 6 % of a small campaign's CPU time before). Keyed by the exact bits.
     type Checked = Result<Vec<wave_motion::validity::Finding>, (bool, String)>;
-    type Key = (u64, u64, wave_motion::PlatformPreset);
+    type Key = (u64, u64, PlatformKey);
     static MEMO: std::sync::Mutex<Vec<(Key, Checked)>> = std::sync::Mutex::new(Vec::new());
-    let key = (hs.to_bits(), tp.to_bits(), platform);
+    let key = (hs.to_bits(), tp.to_bits(), platform.key());
     if let Some(r) = MEMO
         .lock()
         .unwrap_or_else(|e| e.into_inner())
@@ -301,7 +314,7 @@ pub fn check_sea_state(
 fn check_sea_state_uncached(
     hs: f64,
     tp: f64,
-    platform: wave_motion::PlatformPreset,
+    platform: &Platform,
 ) -> Result<Vec<wave_motion::validity::Finding>, (bool, String)> {
     if !(hs.is_finite() && (0.0..=20.0).contains(&hs)) {
         return Err((true, format!("Hs = {hs} m: allowed 0 <= Hs <= 20 m")));
@@ -312,8 +325,32 @@ fn check_sea_state_uncached(
     if hs == 0.0 {
         return Ok(Vec::new());
     }
-    let cfg = wave_motion::PlatformMotionConfig::preset(hs, tp, platform, 0)
-        .map_err(|e| (false, e.to_string()))?;
+    if let Platform::RaoCsv(t) = platform {
+        let (lo, hi) = t.period_range_s;
+        if !(lo..=hi).contains(&tp) {
+            return Err((
+                false,
+                format!(
+                    "Tp = {tp} s: outside the period range of rao_csv {} ({lo:.3} <= Tp <= {hi:.3} s, 2π/ω over the frequencies its DOF tables cover): the response at the spectrum's peak would be extrapolated",
+                    t.path
+                ),
+            ));
+        }
+    }
+    let cfg = match platform {
+        Platform::Preset(p) => wave_motion::PlatformMotionConfig::preset(hs, tp, *p, 0)
+            .map_err(|e| (false, e.to_string()))?,
+        // the campaign's sea of this state (src/campaign/offshore.rs) at seed 0
+        Platform::RaoCsv(t) => crate::cli::sea::SeaArgs {
+            hs: Some(hs),
+            tp: Some(tp),
+            seed: Some(0),
+            ..Default::default()
+        }
+        .config_with_response(t.response.clone())
+        .map_err(|e| (false, e.message))?
+        .expect("a sea state"),
+    };
     let mut warnings = Vec::new();
     for f in wave_motion::validity::check(&cfg) {
         match f.severity {
@@ -340,6 +377,23 @@ fn check_sea_state_uncached(
             wave_motion::validity::Severity::Warning => warnings.push(f),
         }
     }
+    if let Platform::RaoCsv(t) = platform {
+        let w = crate::cli::sea::table_coverage_warning(&cfg, 0, &format!("rao_csv {}", t.path))
+            .map_err(|e| (false, e.message))?;
+        if let Some(message) = w {
+            let w_rao = match &t.response {
+                wave_motion::ResponseModel::Table(set) => set.omega_max().unwrap_or(f64::NAN),
+                wave_motion::ResponseModel::Parametric(_) => f64::NAN,
+            };
+            warnings.push(wave_motion::validity::Finding {
+                severity: wave_motion::validity::Severity::Warning,
+                quantity: "rao_coverage",
+                value: w_rao,
+                limit: w_rao,
+                message,
+            });
+        }
+    }
     Ok(warnings)
 }
 
@@ -357,8 +411,42 @@ impl Scenario {
             .expect("the embedded default scenario is valid")
     }
 
-    /// Parse and validate `text`; `file` names it in errors.
+    /// Parse and validate `text`; `file` names it in errors, and a file the
+    /// scenario names (`rao_csv`) is read relative to `file`'s directory.
     pub fn parse(text: &str, file: &str) -> Result<Scenario, ScenarioError> {
+        Self::parse_from(text, file, Files::Disk)
+    }
+
+    /// Parse and validate `text` with the files it names taken from `files`
+    /// (path as written → text: campaign.json's `scenario_files`, as
+    /// [`Scenario::files`] gave them), not from the disk: the campaign a
+    /// directory holds, wherever it is finalised or merged.
+    pub fn parse_recorded(
+        text: &str,
+        file: &str,
+        files: &std::collections::BTreeMap<String, String>,
+    ) -> Result<Scenario, ScenarioError> {
+        Self::parse_from(text, file, Files::Recorded(files))
+    }
+
+    /// [`parse`](Self::parse) for `--resume`: a file the scenario names
+    /// that does not exist (any more) is taken from `files` (the campaign
+    /// directory's record of them), with a warning; a file that exists is
+    /// read (a changed one makes a different campaign, refused by `--resume`).
+    pub fn parse_resuming(
+        text: &str,
+        file: &str,
+        files: &std::collections::BTreeMap<String, String>,
+    ) -> Result<Scenario, ScenarioError> {
+        Self::parse_from(text, file, Files::DiskElseRecorded(files))
+    }
+
+    /// The files the scenario read, by the path as written → their text.
+    pub fn files(&self) -> std::collections::BTreeMap<String, String> {
+        self.platform.files()
+    }
+
+    fn parse_from(text: &str, file: &str, files: Files) -> Result<Scenario, ScenarioError> {
         let cx = Ctx { text, file };
         let f: File = toml::from_str(text).map_err(|e| {
             let span = e.span().unwrap_or(0..0);
@@ -428,14 +516,41 @@ impl Scenario {
                 }
             },
         };
-        let preset = match &f.platform {
-            None => wave_motion::PlatformPreset::SemiSub,
-            Some(s) => s
-                .get_ref()
-                .parse()
-                .map_err(|e| cx.err(s.span(), "platform", e))?,
+        let platform = match (&f.platform, &f.rao_csv) {
+            (Some(p), Some(_)) => {
+                return Err(cx.err(
+                    p.span(),
+                    "platform",
+                    "give `platform` (a preset) or `rao_csv` (an RAO table file), not both".into(),
+                ))
+            }
+            (_, None) if f.rao_mirror.is_some() => {
+                let m = f.rao_mirror.as_ref().unwrap();
+                return Err(cx.err(
+                    m.span(),
+                    "rao_mirror",
+                    "needs `rao_csv` (it completes an RAO table by β → −β)".into(),
+                ));
+            }
+            (None, None) => Platform::Preset(wave_motion::PlatformPreset::SemiSub),
+            (Some(p), None) => Platform::Preset(
+                p.get_ref()
+                    .parse()
+                    .map_err(|e| cx.err(p.span(), "platform", e))?,
+            ),
+            (None, Some(r)) => {
+                let path = r.get_ref().as_str();
+                let mirror = f.rao_mirror.as_ref().is_some_and(|m| *m.get_ref());
+                let bad = |m: String| cx.err(r.span(), "rao_csv", m);
+                let (shown, text, note) = super::platform::read(path, file, files).map_err(bad)?;
+                if let Some(w) = note {
+                    warnings.push(format!("{file}: rao_csv: {w}"));
+                }
+                Platform::RaoCsv(Box::new(
+                    RaoCsv::new(path, &shown, text, mirror).map_err(bad)?,
+                ))
+            }
         };
-        let platform = preset.name().to_string();
         let finite = |s: &Spanned<f64>,
                       field: &str,
                       lo: f64,
@@ -598,7 +713,7 @@ impl Scenario {
             }
             for (i, s) in list.iter().enumerate() {
                 let (hs, tp) = (*s.hs_m.get_ref(), *s.tp_s.get_ref());
-                match check_sea_state(hs, tp, preset) {
+                match check_sea_state(hs, tp, &platform) {
                     Err((is_hs, m)) => {
                         let (span, field) = if is_hs {
                             (s.hs_m.span(), "hs_m")
@@ -664,7 +779,7 @@ impl Scenario {
             let mut out = Vec::new();
             for &h in hs {
                 for &t in tp {
-                    match check_sea_state(h, t, preset) {
+                    match check_sea_state(h, t, &platform) {
                         Err((is_hs, m)) => {
                             let (span, field) = if is_hs {
                                 (g.hs_m.span(), "grid.hs_m")
@@ -860,7 +975,12 @@ mod tests {
             "{:?}",
             s.warnings
         );
-        let w = check_sea_state(4.0, 5.0, wave_motion::PlatformPreset::SemiSub).unwrap();
+        let w = check_sea_state(
+            4.0,
+            5.0,
+            &Platform::Preset(wave_motion::PlatformPreset::SemiSub),
+        )
+        .unwrap();
         assert_eq!(w[0].quantity, "steepness");
         // the same finding that `land`/`waves` warn with (wave_motion::validity)
         let cfg = wave_motion::PlatformMotionConfig::preset(
@@ -949,5 +1069,180 @@ mod tests {
         assert_eq!(e.field, "site.model");
         let e = err(&format!("{BASE}[site]\nmodel = \"li_gao_moan_2013\"\nhs_edges_m = [0, 1, 1]\ntp_edges_s = [4, 8]\n"));
         assert_eq!((e.line, e.field.as_str()), (4, "site.hs_edges_m"), "{e}");
+    }
+
+    /// A scratch directory of this test process.
+    fn scratch(name: &str) -> std::path::PathBuf {
+        let d =
+            std::env::temp_dir().join(format!("elektrail-scenario-{}-{name}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    /// Heave and roll over headings 0 … π (a half circle), ω 0.1 … `w_max`.
+    fn half_circle_csv(w_max: f64) -> String {
+        let mut s = String::from("dof,omega_rad_s,heading_rad,amp,phase_rad\n");
+        for h in [0.0, 0.25, 0.5, 0.75, 1.0] {
+            let b = h * std::f64::consts::PI;
+            let n = (w_max / 0.1).round() as usize;
+            for k in 1..=n {
+                let w = 0.1 * k as f64;
+                s.push_str(&format!("heave,{w},{b},1,0\n"));
+                s.push_str(&format!("roll,{w},{b},{},-1.5\n", 0.01 * b.sin().abs()));
+            }
+        }
+        s
+    }
+
+    /// `rao_csv` (relative to the scenario file) with `rao_mirror`: the
+    /// table is the one `--rao-csv FILE --rao-mirror` reads, its text is
+    /// recorded, and parsing from the record gives the same scenario without
+    /// the file; a table ending below the waves' frequencies warns (the
+    /// coverage rule of `land --rao-csv`).
+    #[test]
+    fn an_rao_table_file_is_read_relative_to_the_scenario_and_recorded() {
+        let d = scratch("ok");
+        std::fs::create_dir_all(d.join("t")).unwrap();
+        let csv = half_circle_csv(1.5);
+        std::fs::write(d.join("t/half.csv"), &csv).unwrap();
+        let text = "name = \"t\"\nrao_csv = \"t/half.csv\"\nrao_mirror = true\n[[sea_state]]\nhs_m = 1\ntp_s = 8\n";
+        let file = d.join("s.toml").display().to_string();
+        let s = Scenario::parse(text, &file).unwrap();
+        let Platform::RaoCsv(t) = &s.platform else {
+            panic!("{:?}", s.platform)
+        };
+        assert_eq!((t.path.as_str(), t.mirror), ("t/half.csv", true));
+        assert_eq!(t.text, csv);
+        let direct = crate::cli::sea::SeaArgs {
+            hs: Some(1.0),
+            tp: Some(8.0),
+            rao_csv: Some(d.join("t/half.csv")),
+            rao_mirror: true,
+            ..Default::default()
+        }
+        .config()
+        .unwrap()
+        .unwrap();
+        assert_eq!(t.response, direct.response);
+        assert_eq!(s.files().get("t/half.csv"), Some(&csv));
+        // from the record, wherever the file is (here: nowhere)
+        std::fs::remove_dir_all(&d).unwrap();
+        let again = Scenario::parse_recorded(text, &file, &s.files()).unwrap();
+        assert_eq!(again, s);
+        let e = Scenario::parse_recorded(text, "c", &Default::default()).unwrap_err();
+        assert_eq!(e.field, "rao_csv", "{e}");
+        // the table ends at 1.5 rad/s, the waves reach above: flagged, not refused
+        assert!(
+            s.warnings
+                .iter()
+                .any(|w| w.contains("rao_csv t/half.csv ends at omega = 1.500 rad/s")),
+            "{:?}",
+            s.warnings
+        );
+        let w = check_sea_state(1.0, 8.0, &s.platform).unwrap();
+        assert_eq!(w.last().unwrap().quantity, "rao_coverage");
+    }
+
+    /// Tp is checked against the table's period range, 2π/ω over the
+    /// frequencies every DOF table covers (here heave and roll 0.1 … 1.5
+    /// rad/s: 4.189 … 62.83 s, the 40 s bound of every platform above it):
+    /// below it an error naming `tp_s` (a site's cell: not simulated, counted
+    /// as outside the model's range), inside it simulated.
+    #[test]
+    fn tp_is_checked_against_the_rao_tables_period_range() {
+        let d = scratch("tp");
+        std::fs::write(d.join("half.csv"), half_circle_csv(1.5)).unwrap();
+        let file = d.join("s.toml").display().to_string();
+        let scen = |tp: f64| {
+            format!("name = \"t\"\nrao_csv = \"half.csv\"\nrao_mirror = true\n[[sea_state]]\nhs_m = 0.2\ntp_s = {tp}\n")
+        };
+        let s = Scenario::parse(&scen(4.3), &file).unwrap();
+        let Platform::RaoCsv(t) = &s.platform else {
+            panic!("{:?}", s.platform)
+        };
+        let two_pi = 2.0 * std::f64::consts::PI;
+        assert_eq!(t.period_range_s, (two_pi / 1.5, two_pi / 0.1));
+        let e = Scenario::parse(&scen(4.1), &file).unwrap_err();
+        assert_eq!((e.line, e.field.as_str()), (6, "sea_state[0].tp_s"), "{e}");
+        assert!(
+            e.message
+                .contains("outside the period range of rao_csv half.csv (4.189 <= Tp <= 62.832 s")
+                && e.message.contains("Tp = 4.1 s"),
+            "{e}"
+        );
+        // the same sea state on the semisub preset (its table reaches 3 rad/s) is simulated
+        assert!(check_sea_state(
+            0.2,
+            4.1,
+            &Platform::Preset(wave_motion::PlatformPreset::SemiSub)
+        )
+        .is_ok());
+        let (is_hs, m) = check_sea_state(0.2, 4.1, &s.platform).unwrap_err();
+        assert!(!is_hs && m.contains("period range"), "{m}");
+        // the fixed 40 s bound still applies above the table's range
+        assert!(check_sea_state(0.2, 45.0, &s.platform).is_err());
+        // DOF tables that share no frequency: refused when the file is read
+        std::fs::write(
+            d.join("apart.csv"),
+            "dof,omega_rad_s,heading_rad,amp,phase_rad\nheave,0.5,0,1,0\nheave,0.6,0,1,0\nroll,0.8,0,0.1,0\nroll,0.9,0,0.1,0\n",
+        )
+        .unwrap();
+        let e = Scenario::parse(
+            "name = \"t\"\nrao_csv = \"apart.csv\"\n[[sea_state]]\nhs_m = 1\ntp_s = 8\n",
+            &file,
+        )
+        .unwrap_err();
+        assert_eq!((e.line, e.field.as_str()), (2, "rao_csv"), "{e}");
+        assert!(e.message.contains("share no frequency"), "{e}");
+        let _ = std::fs::remove_dir_all(&d);
+    }
+
+    /// A missing file, a bad row, headings that do not cover the circle
+    /// without `rao_mirror`, `platform` with `rao_csv`, `rao_mirror` alone:
+    /// each an error naming the scenario's line and the field, and the RAO
+    /// file and its line where the table is at fault.
+    #[test]
+    fn bad_rao_table_input_is_named() {
+        let d = scratch("bad");
+        let file = d.join("s.toml").display().to_string();
+        let scen =
+            |extra: &str| format!("name = \"t\"\n{extra}\n[[sea_state]]\nhs_m = 1\ntp_s = 8\n");
+        let e = Scenario::parse(&scen("rao_csv = \"nope.csv\""), &file).unwrap_err();
+        assert_eq!((e.line, e.field.as_str()), (2, "rao_csv"), "{e}");
+        assert!(
+            e.message.contains("nope.csv") && e.message.contains("No such file"),
+            "{e}"
+        );
+        std::fs::write(
+            d.join("bad.csv"),
+            "dof,omega_rad_s,heading_rad,amp,phase_rad\nheave,0.5,0,1,0\nheave,0.6,0,x,0\n",
+        )
+        .unwrap();
+        let e = Scenario::parse(&scen("\nrao_csv = \"bad.csv\""), &file).unwrap_err();
+        assert_eq!((e.line, e.field.as_str()), (3, "rao_csv"), "{e}");
+        assert!(
+            e.message.contains("bad.csv")
+                && e.message.contains("line 3")
+                && e.message.contains("`amp`"),
+            "{e}"
+        );
+        std::fs::write(d.join("half.csv"), half_circle_csv(2.0)).unwrap();
+        let e = Scenario::parse(&scen("rao_csv = \"half.csv\""), &file).unwrap_err();
+        assert_eq!(e.field, "rao_csv", "{e}");
+        assert!(
+            e.message.contains("headings cover only") && e.message.contains("`rao_mirror = true`"),
+            "{e}"
+        );
+        let e = Scenario::parse(
+            &scen("platform = \"barge\"\nrao_csv = \"half.csv\"\nrao_mirror = true"),
+            &file,
+        )
+        .unwrap_err();
+        assert_eq!((e.line, e.field.as_str()), (2, "platform"), "{e}");
+        let e = Scenario::parse(&scen("rao_mirror = true"), &file).unwrap_err();
+        assert_eq!((e.line, e.field.as_str()), (2, "rao_mirror"), "{e}");
+        assert!(Scenario::parse(&scen("rao_csv = \"half.csv\"\nrao_mirror = true"), &file).is_ok());
+        let _ = std::fs::remove_dir_all(&d);
     }
 }

@@ -44,6 +44,12 @@ pub struct Meta {
     pub elektrail_version: String,
     /// The scenario's full text (the embedded default's for no file).
     pub scenario_toml: String,
+    /// The files the scenario reads (`rao_csv`), by the path as written in
+    /// it → their full text ([`Scenario::files`](super::Scenario::files)):
+    /// a changed file is a different campaign, and the results are finalised
+    /// from this record, not from the disk. Absent when empty.
+    #[serde(default, skip_serializing_if = "std::collections::BTreeMap::is_empty")]
+    pub scenario_files: std::collections::BTreeMap<String, String>,
     pub n_conditions: u64,
     pub n_samples: u64,
     pub chunk_size: u64,

@@ -116,7 +116,19 @@ pub fn run(a: &CampaignArgs) -> Result<Verdict, CliError> {
         output::claim_stdout("--json")?;
     }
     let (text, label) = load(a.scenario.as_deref())?;
-    let scenario = Scenario::parse(&text, &label).map_err(|e| e.to_string())?;
+    // --resume: a table file the scenario names that is gone is taken from
+    // the record of the campaign in --out (the same scenario text only)
+    let recorded = match a.resume {
+        true => campaign::store::Dir(a.out.clone())
+            .read_meta()?
+            .filter(|m| m.scenario_toml == text),
+        false => None,
+    };
+    let scenario = match &recorded {
+        Some(m) => Scenario::parse_resuming(&text, &label, &m.scenario_files),
+        None => Scenario::parse(&text, &label),
+    }
+    .map_err(|e| e.to_string())?;
     for w in &scenario.warnings {
         eprintln!("warning: {w}");
     }

@@ -202,6 +202,16 @@ impl SeaArgs {
     /// sea state, a missing --tp/--hs, or an invalid value are errors naming
     /// the option.
     pub fn config(&self) -> Result<Option<PlatformMotionConfig>, CliError> {
+        let Some(spectrum) = self.spectrum()? else {
+            return Ok(None);
+        };
+        let response = self.response()?;
+        self.assemble(spectrum, response).map(Some)
+    }
+
+    /// The spectrum, or `None` for fixed ground (sea options without a sea
+    /// state are an error).
+    fn spectrum(&self) -> Result<Option<Spectrum>, CliError> {
         if !self.has_sea() {
             let given = self.sea_only_options();
             if !given.is_empty() {
@@ -240,11 +250,20 @@ impl SeaArgs {
                 ))
             }
         };
-        let response = match (&self.rao_csv, &self.hydro_json) {
-            (Some(path), _) => ResponseModel::Table(
-                RaoSet::from_csv_path_opt(path, self.rao_mirror)
-                    .map_err(|e| CliError::usage(format!("--rao-csv: {e}")))?,
-            ),
+        Ok(Some(spectrum))
+    }
+
+    /// The platform response of the options: `--rao-csv` (read and parsed
+    /// by [`rao_csv_response`]), `--hydro-json`, or the preset (with
+    /// `--viscous-damping`).
+    fn response(&self) -> Result<ResponseModel, CliError> {
+        Ok(match (&self.rao_csv, &self.hydro_json) {
+            (Some(path), _) => {
+                let text = std::fs::read_to_string(path)
+                    .map_err(|e| CliError::usage(format!("--rao-csv: {}: {e}", path.display())))?;
+                rao_csv_response(&text, &path.display().to_string(), self.rao_mirror)
+                    .map_err(|e| CliError::usage(format!("--rao-csv: {e}")))?
+            }
             (None, Some(path)) => {
                 let db = HydroDb::from_json_path(path)
                     .map_err(|e| CliError::usage(format!("--hydro-json: {e}")))?;
@@ -261,7 +280,29 @@ impl SeaArgs {
                     .map_err(|e| CliError::usage(format!("--viscous-damping: {e}")))?,
                 None => self.preset()?.response(),
             },
+        })
+    }
+
+    /// [`config`](Self::config) with the platform response already built
+    /// (the response options are not read): a campaign's RAO table, read
+    /// and parsed once ([`rao_csv_response`]), gives the configuration that
+    /// `--rao-csv FILE [--rao-mirror]` with the same other options gives.
+    pub fn config_with_response(
+        &self,
+        response: ResponseModel,
+    ) -> Result<Option<PlatformMotionConfig>, CliError> {
+        let Some(spectrum) = self.spectrum()? else {
+            return Ok(None);
         };
+        self.assemble(spectrum, response).map(Some)
+    }
+
+    /// The configuration of `spectrum` and `response` with the other options.
+    fn assemble(
+        &self,
+        spectrum: Spectrum,
+        response: ResponseModel,
+    ) -> Result<PlatformMotionConfig, CliError> {
         let spreading = match self.spreading {
             Some(s) => Some(
                 CosineSpreading::new(s)
@@ -284,7 +325,7 @@ impl SeaArgs {
         };
         rail.validate()
             .map_err(|e| CliError::usage(format!("rail (--rail-x/-y/-z/--rail-heading): {e}")))?;
-        Ok(Some(PlatformMotionConfig {
+        Ok(PlatformMotionConfig {
             sea: SeaState {
                 spectrum,
                 mean_direction_rad: wave_heading_rad(self.wave_heading.unwrap_or(0.0))?,
@@ -299,7 +340,7 @@ impl SeaArgs {
             response,
             platform_heading_rad: 0.0,
             rail,
-        }))
+        })
     }
 
     /// `--viscous-damping`: six finite values >= 0.
@@ -435,6 +476,39 @@ pub fn validity_warnings(config: &PlatformMotionConfig) -> Result<Vec<String>, C
     Ok(warnings)
 }
 
+/// An RAO table CSV's text (`name` in errors: its file) as the platform
+/// response: `--rao-csv FILE [--rao-mirror]`, and a campaign scenario's
+/// `rao_csv`/`rao_mirror` (the file read once, its text recorded), through
+/// the one parser ([`RaoSet::from_csv_str`], mirrored with `mirror`: the
+/// body port–starboard symmetric). Errors name the file and, for a bad row,
+/// its line and column.
+pub fn rao_csv_response(text: &str, name: &str, mirror: bool) -> Result<ResponseModel, String> {
+    let set = if mirror {
+        RaoSet::from_csv_str_mirrored(text, name)
+    } else {
+        RaoSet::from_csv_str(text, name)
+    };
+    set.map(ResponseModel::Table).map_err(|e| e.to_string())
+}
+
+/// The frequency-coverage warning of a (user) RAO table in `config`, named
+/// `option` in the message, for the sea synthesised with `sea_seed`: the
+/// rule of `--rao-csv` (`None` for a parametric response or a table that
+/// covers every wave component).
+pub fn table_coverage_warning(
+    config: &PlatformMotionConfig,
+    sea_seed: u64,
+    option: &str,
+) -> Result<Option<String>, CliError> {
+    let ResponseModel::Table(_) = &config.response else {
+        return Ok(None);
+    };
+    let mut c = config.clone();
+    c.synthesis.seed = sea_seed;
+    let motion = PlatformMotion::new(c).map_err(|e| CliError::usage(e.to_string()))?;
+    Ok(coverage_warning(config, &motion, option))
+}
+
 /// The coverage warning of an RAO table given by `option` (the RAO is zero
 /// above its last frequency): how much of the wave variance the components
 /// above it carry.
@@ -482,14 +556,7 @@ pub fn replayed_table_warning(
     {
         return Ok(None);
     }
-    let mut c = config.clone();
-    c.synthesis.seed = sea_seed;
-    let motion = PlatformMotion::new(c).map_err(|e| CliError::usage(e.to_string()))?;
-    Ok(coverage_warning(
-        config,
-        &motion,
-        "the RAO table (inputs.sea.response)",
-    ))
+    table_coverage_warning(config, sea_seed, "the RAO table (inputs.sea.response)")
 }
 
 /// The options that set the sea state (all of [`SeaArgs`] but `--seed`):
