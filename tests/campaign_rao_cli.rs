@@ -321,3 +321,30 @@ fn bad_rao_files_are_named_with_exit_2() {
         assert!(!out.join("campaign.json").exists());
     }
 }
+
+/// examples/scenarios/semisub_coarse_rao.csv is what its header says: the
+/// semisub preset's response at its rows' (ω, β), amp = |H|, phase_rad =
+/// arg H (to 1e-12 relative: the rows are the shortest round-trip decimals),
+/// every DOF on ω 0.15 … 3 rad/s and headings 0 … π.
+#[test]
+fn the_example_table_is_the_semisub_presets_response() {
+    let text = std::fs::read_to_string(repo(TABLE)).unwrap();
+    let preset = wave_motion::PlatformPreset::SemiSub.response();
+    let mut rows = 0;
+    let mut dofs = std::collections::BTreeSet::new();
+    let (mut w_lo, mut w_hi, mut b_hi) = (f64::INFINITY, 0.0_f64, 0.0_f64);
+    for line in text.lines().filter(|l| !l.starts_with('#')).skip(1) {
+        let v: Vec<&str> = line.split(',').collect();
+        let dof = wave_motion::Dof::parse(v[0]).unwrap();
+        let [w, b, amp, phase] = [1, 2, 3, 4].map(|i| v[i].parse::<f64>().unwrap());
+        let h = preset.rao(dof, w, b);
+        let d = h - wave_motion::Complex::from_polar(amp, phase);
+        assert!(d.abs() <= 1e-12 * h.abs().max(1.0), "{line}: preset {h:?}");
+        dofs.insert(dof.name());
+        (w_lo, w_hi, b_hi) = (w_lo.min(w), w_hi.max(w), b_hi.max(b));
+        rows += 1;
+    }
+    assert_eq!(dofs.len(), 6);
+    assert_eq!((w_lo, w_hi, b_hi), (0.15, 3.0, std::f64::consts::PI));
+    assert_eq!(rows, 6 * 20 * 5);
+}

@@ -1198,6 +1198,42 @@ mod tests {
         let _ = std::fs::remove_dir_all(&d);
     }
 
+    /// A site's scatter diagram on a table ending at 1 rad/s (Tp >= 2π = 6.283
+    /// s): the Tp 4–8 s cells (centre 6 s) are outside the model's range,
+    /// counted as not simulated, the others simulated as on the preset.
+    #[test]
+    fn site_cells_outside_the_tables_period_range_are_not_simulated() {
+        let d = scratch("site");
+        std::fs::write(d.join("half.csv"), half_circle_csv(1.0)).unwrap();
+        let file = d.join("s.toml").display().to_string();
+        let site = "[site]\nmodel = \"li_gao_moan_2013\"\nhs_edges_m = [0, 1, 2, 3]\ntp_edges_s = [4, 8, 12, 16]\nmin_probability = 0\n";
+        let table = Scenario::parse(
+            &format!("name = \"t\"\nrao_csv = \"half.csv\"\nrao_mirror = true\n{site}"),
+            &file,
+        )
+        .unwrap();
+        let preset = Scenario::parse(&format!("name = \"t\"\n{site}"), &file).unwrap();
+        let (pt, pp) = (
+            crate::campaign::Plan::new(&table),
+            crate::campaign::Plan::new(&preset),
+        );
+        let tp6: f64 = pp
+            .conditions
+            .iter()
+            .filter(|c| c.tp_s < 8.0)
+            .map(|c| c.probability.unwrap())
+            .sum();
+        assert!(tp6 > 0.01, "{tp6}");
+        assert!(pt.conditions.iter().all(|c| c.tp_s > 8.0));
+        assert_eq!(pt.conditions.len(), pp.conditions.len() - 3);
+        let (ut, up) = (pt.unsimulated, pp.unsimulated);
+        assert!(
+            (ut.outside_model_range - (up.outside_model_range + tp6)).abs() < 1e-12,
+            "{ut:?} {up:?} {tp6}"
+        );
+        let _ = std::fs::remove_dir_all(&d);
+    }
+
     /// A missing file, a bad row, headings that do not cover the circle
     /// without `rao_mirror`, `platform` with `rao_csv`, `rao_mirror` alone:
     /// each an error naming the scenario's line and the field, and the RAO
