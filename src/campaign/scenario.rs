@@ -1,7 +1,7 @@
 //! Campaign scenarios: TOML files (or the embedded default) naming the site's
-//! sea states and their occurrence, the wind, the platform, the system and
-//! the sampling. Unknown fields are rejected; every error names the file,
-//! line and field.
+//! sea states and their occurrence, the wind, the platform (a preset, or an
+//! RAO table file: [`super::platform`]), the system and the sampling. Unknown
+//! fields are rejected; every error names the file, line and field.
 
 use serde::Deserialize;
 use toml::Spanned;
@@ -52,8 +52,10 @@ struct File {
     operation: Option<Spanned<String>>,
     #[serde(default)]
     platform: Option<Spanned<String>>,
+    /// An RAO table CSV instead of `platform` (`--rao-csv`), relative to the scenario file.
     #[serde(default)]
     rao_csv: Option<Spanned<String>>,
+    /// Complete `rao_csv`'s half circle by β → −β (`--rao-mirror`).
     #[serde(default)]
     rao_mirror: Option<Spanned<bool>>,
     #[serde(default)]
