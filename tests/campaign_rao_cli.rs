@@ -255,6 +255,15 @@ fn shards_merge_and_resume_without_or_with_a_changed_file() {
         p
     };
     let part = partial("part");
+    // another campaign over it is refused, naming this one's scenario (from
+    // the record: the table is gone)
+    let o = campaign(&repo("tests/data/campaign_tiny.toml"), &part, &[]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("unfinished run of another campaign (scenario `tiny on an RAO table`"),
+        "{err}"
+    );
     let o = ok(campaign(&scenario, &part, &["--resume"]));
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(

@@ -200,9 +200,13 @@ fn earlier(dir: &Dir, old: &Meta) -> Earlier {
 
 /// The scenario name in a campaign's meta (`?` when it does not parse).
 fn scenario_name(meta: &Meta) -> String {
-    Scenario::parse(&meta.scenario_toml, "campaign.json scenario")
-        .map(|s| format!("`{}`", s.name))
-        .unwrap_or_else(|_| "?".into())
+    Scenario::parse_recorded(
+        &meta.scenario_toml,
+        "campaign.json scenario",
+        &meta.scenario_files,
+    )
+    .map(|s| format!("`{}`", s.name))
+    .unwrap_or_else(|_| "?".into())
 }
 
 /// Create the `--out` directory (and its `chunks/`): an existing file there
