@@ -2,6 +2,7 @@
 //! output formats over the model crates (`elektrail-model`, `wave-motion`).
 pub mod campaign;
 pub mod cli;
+pub mod input;
 pub mod optimise;
 pub mod output;
 pub mod plot;

@@ -556,3 +556,172 @@ fn sizing_is_over_the_attempted_samples_with_the_share_not_attempted() {
     let w20 = format!("w20_m_s ({not_total}, not attempted)");
     assert!(svg.contains(&w20), "failure_modes.svg lacks `{w20}`");
 }
+
+/// SCEN with another name and master seed: a different campaign of the
+/// same shape (same chunks, same header).
+fn other_scen() -> String {
+    SCEN.replace("name = \"synthetic\"", "name = \"other\"")
+        .replace("master_seed = 42", "master_seed = 5")
+}
+
+fn run_other(
+    text: &str,
+    o: &Options,
+) -> Result<campaign::Report, elektrail::cli::verdict::CliError> {
+    let s = Scenario::parse(text, "other.toml").unwrap();
+    campaign::run(text, &s, &Synthetic { fail_on: None }, o)
+}
+
+fn names(d: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(d)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+/// review rv10 M2: chunks without campaign.json (it was deleted, or the
+/// chunks were copied without it) are not adopted by a `--resume` of
+/// another campaign (the old code wrote the new campaign.json over the
+/// foreign chunks and reported them as its own), nor deleted by a run
+/// without `--resume`.
+#[test]
+fn chunks_without_campaign_json_are_refused_with_or_without_resume() {
+    let d = tmp("orphan-chunks");
+    run(SCEN, &opts(&d));
+    for f in campaign::store::RESULT_FILES
+        .iter()
+        .chain(["manifest.json", "campaign.json"].iter())
+    {
+        std::fs::remove_file(d.join(f)).unwrap();
+    }
+    let before = names(&d.join("chunks"));
+    assert_eq!(before.len(), 8);
+    for resume in [true, false] {
+        let e = run_other(&other_scen(), &Options { resume, ..opts(&d) }).unwrap_err();
+        assert_eq!(e.exit, elektrail::cli::verdict::Exit::Usage, "{e}");
+        for want in [
+            d.display().to_string().as_str(),
+            "no campaign.json",
+            "chunks/00000000.csv",
+            "(8 files)",
+            "another --out",
+        ] {
+            assert!(e.message.contains(want), "`{want}` not in: {e}");
+        }
+        assert_eq!(e.message.starts_with("--resume: "), resume, "{e}");
+        assert_eq!(names(&d.join("chunks")), before, "the chunks are kept");
+        assert!(!d.join("campaign.json").exists());
+    }
+}
+
+/// review rv10 M2: a row whose seed is not the one the campaign draws for
+/// its index (a chunk of another campaign copied in) is refused by the
+/// finalise (and so by a merge), naming the file, line and both seeds.
+#[test]
+fn a_chunk_of_another_campaign_is_refused_by_its_seeds() {
+    let a = tmp("seeds-a");
+    run(SCEN, &opts(&a));
+    let b = tmp("seeds-b");
+    run_other(&other_scen(), &opts(&b)).unwrap();
+    campaign::results::finalise(&b).expect("b's own chunks finalise");
+    let dir = campaign::store::Dir(b.clone());
+    std::fs::copy(campaign::store::Dir(a.clone()).chunk(3), dir.chunk(3)).unwrap();
+    let e = campaign::results::finalise(&b).unwrap_err();
+    assert_eq!(e.exit, elektrail::cli::verdict::Exit::Usage, "{e}");
+    let expected = campaign::seed::sample_seed(5, 150);
+    let found = campaign::seed::sample_seed(42, 150);
+    for want in [
+        format!("{}:2: sample 150 has seed {found}", dir.chunk(3).display()),
+        format!("(master seed 5) is {expected}"),
+        "another campaign".to_string(),
+        "remove it and run --resume to recompute it".to_string(),
+    ] {
+        assert!(e.message.contains(&want), "`{want}` not in: {e}");
+    }
+    let m = tmp("seeds-merged");
+    let e = campaign::merge(std::slice::from_ref(&b), &m).unwrap_err();
+    assert!(e.message.contains("has seed"), "{e}");
+}
+
+/// review rv10 L2 and L3: a directory that is not a campaign's (no
+/// campaign.json) keeps its files (the old code deleted everything under
+/// chunks/ and replaced result-named files); a campaign directory keeps a
+/// foreign file under chunks/ when it is replaced; a chunk with an
+/// oversized line is refused at its bound, with what to do.
+#[test]
+fn foreign_files_are_kept_and_oversized_chunks_refused() {
+    let d = tmp("foreign");
+    std::fs::create_dir_all(d.join("chunks")).unwrap();
+    std::fs::write(d.join("chunks/mydata.bin"), "mine\n").unwrap();
+    std::fs::write(d.join("summary.csv"), "mine\n").unwrap();
+    let e = run_other(SCEN, &opts(&d)).unwrap_err();
+    assert!(
+        e.message.contains("summary.csv, chunks/mydata.bin") && e.message.contains("refused"),
+        "{e}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(d.join("summary.csv")).unwrap(),
+        "mine\n"
+    );
+    assert_eq!(
+        std::fs::read_to_string(d.join("chunks/mydata.bin")).unwrap(),
+        "mine\n"
+    );
+
+    // a campaign directory: its own chunk names are replaced, others kept
+    let c = tmp("foreign-in-campaign");
+    run(SCEN, &opts(&c));
+    std::fs::write(c.join("chunks/mydata.bin"), "mine\n").unwrap();
+    let r = run_other(&other_scen(), &opts(&c)).unwrap();
+    assert!(r.finished && r.resumed == 0);
+    assert_eq!(
+        std::fs::read_to_string(c.join("chunks/mydata.bin")).unwrap(),
+        "mine\n"
+    );
+    // a merge into the non-campaign directory is refused the same way
+    let e = campaign::merge(std::slice::from_ref(&c), &d).unwrap_err();
+    assert!(
+        e.message.contains("no campaign.json but holds summary.csv"),
+        "{e}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(d.join("summary.csv")).unwrap(),
+        "mine\n"
+    );
+
+    // a 5 MB line appended to a chunk: refused after its bound is read
+    let dir = campaign::store::Dir(c.clone());
+    let meta = dir.read_meta().unwrap().unwrap();
+    let cap = campaign::store::Dir::max_chunk_bytes(&meta);
+    assert!(cap < 5 << 20, "{cap}");
+    let mut text = std::fs::read_to_string(dir.chunk(2)).unwrap();
+    text.push_str(&"9".repeat(5 << 20));
+    text.push('\n');
+    std::fs::write(dir.chunk(2), text).unwrap();
+    let e = campaign::results::finalise(&c).unwrap_err();
+    for want in [
+        format!(
+            "{}: more than {cap} bytes: a chunk file",
+            dir.chunk(2).display()
+        ),
+        "remove it and run --resume to recompute it".to_string(),
+    ] {
+        assert!(e.message.contains(&want), "`{want}` not in: {e}");
+    }
+    // the hint is right: removed and resumed, the results are a fresh run's
+    std::fs::remove_file(dir.chunk(2)).unwrap();
+    let r = run_other(
+        &other_scen(),
+        &Options {
+            resume: true,
+            ..opts(&c)
+        },
+    )
+    .unwrap();
+    assert!(r.finished && r.computed == 50);
+    let fresh = tmp("foreign-fresh");
+    run_other(&other_scen(), &opts(&fresh)).unwrap();
+    assert_eq!(results(&c), results(&fresh));
+}

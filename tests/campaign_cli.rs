@@ -893,3 +893,47 @@ fn dnv_steep_sea_states_are_simulated_and_flagged_breaking_ones_rejected() {
         .unwrap();
     assert_eq!(land.status.code(), Some(2), "land rejects it too");
 }
+
+/// review rv10 L1 and L8: a finished run of another campaign replaced in
+/// --out is named on stderr (a rerun of the same campaign says nothing of
+/// it); `merge` accepts `--quiet` as `campaign` does.
+#[test]
+fn replacing_another_finished_campaign_is_said_and_merge_takes_quiet() {
+    let d = tmp("replace");
+    campaign(&d, &[]);
+    let again = campaign(&d, &[]);
+    let err = String::from_utf8_lossy(&again.stderr);
+    assert!(!err.contains("replacing"), "{err}");
+    let other = tiny_with(
+        &tmp("replace-scen"),
+        "other.toml",
+        "master_seed = 3",
+        "master_seed = 4",
+    );
+    let o = bin()
+        .arg("campaign")
+        .arg(&other)
+        .args(["--quiet", "--out"])
+        .arg(&d)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.contains(&format!(
+            "replacing the finished campaign `tiny` (48 samples) in {}",
+            d.display()
+        )),
+        "{err}"
+    );
+    let m = tmp("replace-merged");
+    let o = bin()
+        .arg("merge")
+        .arg(&d)
+        .args(["--quiet", "--out"])
+        .arg(&m)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(results(&m), results(&d));
+}

@@ -312,6 +312,13 @@ fn bad_rao_files_are_named_with_exit_2() {
             vec!["rao_csv", "bad.csv", "line 3", "column `amp`"],
         ),
         (
+            // an endless file is read up to the bound, then refused (the
+            // old reader grew to 5.5 GB in 20 s and never ended)
+            "name = \"x\"\nrao_csv = \"/dev/zero\"\n[[sea_state]]\nhs_m = 1\ntp_s = 8\n",
+            2,
+            vec!["rao_csv", "/dev/zero: more than 64 MiB: an RAO table"],
+        ),
+        (
             // the coarse table reaches 3 rad/s: Tp >= 2π/3 = 2.094 s
             "name = \"x\"\nrao_csv = \"table.csv\"\nrao_mirror = true\n[[sea_state]]\nhs_m = 0.05\ntp_s = 2.0\n",
             6,
@@ -329,6 +336,35 @@ fn bad_rao_files_are_named_with_exit_2() {
         }
         assert!(!out.join("campaign.json").exists());
     }
+}
+
+/// `land --rao-csv /dev/zero` and `campaign /dev/zero` (an endless file)
+/// end with exit 2 and the error naming the file and its bound, after
+/// reading that many bytes.
+#[test]
+fn endless_input_files_are_refused_at_their_bound() {
+    if !Path::new("/dev/zero").exists() {
+        return;
+    }
+    let o = bin()
+        .args(["land", "--hs", "1", "--tp", "8", "--rao-csv", "/dev/zero"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("--rao-csv: /dev/zero: more than 64 MiB: an RAO table is at most that"),
+        "{err}"
+    );
+    let out = tmp("zero-scenario");
+    let o = campaign(Path::new("/dev/zero"), &out, &[]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("/dev/zero: more than 4 MiB: a scenario file is at most that"),
+        "{err}"
+    );
+    assert!(!out.join("campaign.json").exists());
 }
 
 /// examples/scenarios/semisub_coarse_rao.csv is what its header says: the

@@ -8,9 +8,8 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 /// Largest RAO table file a scenario may name (its text is recorded in
-/// campaign.json): 64 MiB, **assumed** (a BEM database's six DOFs on 200
-/// frequencies × 72 headings are ≈ 7 MB of CSV).
-pub const MAX_RAO_CSV_BYTES: u64 = 64 << 20;
+/// campaign.json): the shared sea options' bound.
+pub use crate::cli::sea::MAX_RAO_CSV_BYTES;
 
 /// The platform of a scenario: a preset (`platform`), or an RAO table CSV
 /// (`rao_csv`, `rao_mirror`: the shared sea options' `--rao-csv FILE
@@ -163,24 +162,14 @@ pub(super) fn read(
         }
     };
     let shown = disk.display().to_string();
-    let meta = match (std::fs::metadata(&disk), files) {
-        (Err(e), Files::DiskElseRecorded(m))
-            if e.kind() == std::io::ErrorKind::NotFound && m.contains_key(path) =>
-        {
+    if let Files::DiskElseRecorded(m) = files {
+        if m.contains_key(path) && !disk.exists() {
             let w = format!(
                 "{shown} does not exist: the table recorded in the campaign's campaign.json is used"
             );
             return Ok((path.to_string(), recorded(m)?, Some(w)));
         }
-        (m, _) => m.map_err(|e| format!("{shown}: {e}"))?,
-    };
-    if meta.len() > MAX_RAO_CSV_BYTES {
-        return Err(format!(
-            "{shown}: {} bytes: an RAO table may be at most {} MiB",
-            meta.len(),
-            MAX_RAO_CSV_BYTES >> 20
-        ));
     }
-    let text = std::fs::read_to_string(&disk).map_err(|e| format!("{shown}: {e}"))?;
-    Ok((shown, text, None))
+    // bounded: `rao_csv = "/dev/zero"` must fail, not exhaust memory
+    Ok((shown, crate::cli::sea::read_rao_csv(&disk)?, None))
 }

@@ -618,13 +618,21 @@ pub fn sizing_csv(s: &Summary) -> String {
     out
 }
 
+/// What to do about a bad chunk file (appended to its error).
+pub const BAD_CHUNK_HINT: &str = "remove it and run --resume to recompute it";
+
 /// Read every chunk of the campaign in `dir`, in order, one chunk in memory
-/// at a time, checking that each sample index appears exactly once: each
-/// chunk's rows as written go to `rows` (samples.csv's body), each parsed
-/// record to `record`. Returns the number of samples.
+/// at a time (each at most [`Dir::max_chunk_bytes`]), checking that each
+/// sample index appears exactly once and that each row's seed is the one
+/// the campaign draws for its index ([`sample_seed`](super::seed::sample_seed)`(master_seed, index)`:
+/// a row of another campaign is refused): each chunk's rows as written go
+/// to `rows` (samples.csv's body), each parsed record to `record`. Returns
+/// the number of samples. A bad chunk's error names the file (and line)
+/// and ends with [`BAD_CHUNK_HINT`].
 pub fn read_records(
     dir: &Dir,
     meta: &Meta,
+    master_seed: u64,
     mut rows: impl FnMut(&str) -> Result<(), CliError>,
     mut record: impl FnMut(Record),
 ) -> Result<u64, CliError> {
@@ -632,27 +640,39 @@ pub fn read_records(
     let mut next: u64 = 0;
     for c in 0..meta.n_chunks {
         let p = dir.chunk(c);
-        let text = std::fs::read_to_string(&p).map_err(|e| format!("{}: {e}", p.display()))?;
+        let bad = |what: String| CliError::usage(format!("{what}: {BAD_CHUNK_HINT}"));
+        let text = dir.read_chunk(meta, c).map_err(bad)?;
         let mut lines = text.lines();
         if lines.next() != Some(head.as_str()) {
-            return Err(format!("{}: header differs from the campaign's", p.display()).into());
+            return Err(bad(format!(
+                "{}: header differs from the campaign's",
+                p.display()
+            )));
         }
         let body = text[head.len()..].trim_start_matches('\n');
         if !body.is_empty() && !body.ends_with('\n') {
-            return Err(format!("{}: last row not terminated", p.display()).into());
+            return Err(bad(format!("{}: last row not terminated", p.display())));
         }
         for (ln, l) in lines.enumerate() {
-            let r = Record::parse(l, meta.criteria.len())
-                .map_err(|e| format!("{}:{}: {e}", p.display(), ln + 2))?;
+            let at = || format!("{}:{}", p.display(), ln + 2);
+            let r =
+                Record::parse(l, meta.criteria.len()).map_err(|e| bad(format!("{}: {e}", at())))?;
             if r.index != next || next >= meta.n_samples {
-                return Err(format!(
-                    "{}:{}: sample {} where {} was expected",
-                    p.display(),
-                    ln + 2,
+                return Err(bad(format!(
+                    "{}: sample {} where {} was expected",
+                    at(),
                     r.index,
                     next
-                )
-                .into());
+                )));
+            }
+            let seed = super::seed::sample_seed(master_seed, r.index);
+            if r.seed != seed {
+                return Err(bad(format!(
+                    "{}: sample {} has seed {}, the campaign's (master seed {master_seed}) is {seed}: the row is of another campaign",
+                    at(),
+                    r.index,
+                    r.seed
+                )));
             }
             next += 1;
             record(r);
@@ -713,7 +733,13 @@ pub fn finalise(dir: &Path) -> Result<Summary, CliError> {
     };
     put(&mut w, &(header(&meta.criteria) + "\n"))?;
     let mut acc = Summariser::new(&scenario, &plan, &meta.criteria);
-    read_records(&d, &meta, |rows| put(&mut w, rows), |r| acc.push(r))?;
+    read_records(
+        &d,
+        &meta,
+        plan.master_seed,
+        |rows| put(&mut w, rows),
+        |r| acc.push(r),
+    )?;
     let (summary, histograms) = acc.finish(&meta)?;
     w.commit_now()?;
     let mut listed = vec![(RESULT_FILES[0].to_string(), bytes)];

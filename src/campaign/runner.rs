@@ -12,7 +12,7 @@ use super::evaluator::Evaluator;
 use super::plan::Plan;
 use super::record::{header, Record};
 use super::scenario::Scenario;
-use super::store::{write_atomic, Dir, Meta, FORMAT};
+use super::store::{is_chunk_name, write_atomic, Dir, Meta, FORMAT};
 use crate::cli::verdict::CliError;
 
 /// Shard `k` of `n` (1-based): the chunks `c` with `c % n == k − 1`.
@@ -119,7 +119,7 @@ pub fn progress_on_disk(dir: &Path, plan: &Plan, shard: Shard) -> (u64, u64) {
         .filter_map(|e| {
             let n = e.file_name().to_string_lossy().into_owned();
             let c: u64 = n.strip_suffix(".csv")?.parse().ok()?;
-            (n == format!("{c:08}.csv") && c < plan.n_chunks() && shard.owns(c)).then(|| size(c))
+            (is_chunk_name(&n) && c < plan.n_chunks() && shard.owns(c)).then(|| size(c))
         })
         .sum();
     (done, total)
@@ -261,11 +261,59 @@ fn refuse_unfinished(dir: &Dir, old: &Meta, meta: Option<&Meta>) -> Result<(), C
     .into())
 }
 
+/// Refuse a directory without `campaign.json` that holds a campaign's files
+/// ([`Dir::campaign_like_files`]): not this program's directory (its files
+/// would be deleted), or one whose `campaign.json` was removed (its chunks
+/// cannot be checked to be the campaign's: a `--resume` would adopt them).
+fn refuse_foreign(dir: &Dir, resume: bool) -> Result<(), CliError> {
+    let found = dir.campaign_like_files();
+    if found.is_empty() {
+        return Ok(());
+    }
+    let shown = match found.len() {
+        n if n > 3 => format!("{}, … ({n} files)", found[..3].join(", ")),
+        _ => found.join(", "),
+    };
+    let d = dir.0.display();
+    Err(CliError::usage(if resume {
+        format!(
+            "--resume: {d} has no campaign.json but holds {shown}: its chunks cannot be checked to be this campaign's, so they are not adopted; remove {d} (or its chunks/ and result files) to start afresh, or use another --out"
+        )
+    } else {
+        format!(
+            "{d} has no campaign.json but holds {shown}: not a campaign directory (or its campaign.json was removed); refused, so as not to delete these files: use another --out, or remove them"
+        )
+    }))
+}
+
+/// Say (stderr) that the finished run `old` in `dir`, of another campaign
+/// than `meta`, is being replaced: its results are lost (they can be
+/// computed again, but that costs the run's time).
+fn note_replaced(dir: &Dir, old: &Meta, meta: &Meta) {
+    if old.same_campaign(meta) || !earlier(dir, old).finished {
+        return;
+    }
+    let shard = if old.shard_n > 1 {
+        format!(" (shard {}/{})", old.shard_k, old.shard_n)
+    } else {
+        String::new()
+    };
+    eprintln!(
+        "replacing the finished campaign {}{shard} ({} samples) in {}",
+        scenario_name(old),
+        old.n_samples,
+        dir.0.display()
+    );
+}
+
 /// Prepare `opts.out` for running `meta`: check or start it, remove what could
 /// look complete. An unfinished earlier run (chunks present, not finished)
 /// is never overwritten without `--resume`: of the same campaign it is
 /// refused with "pass --resume", of another campaign with "use another --out
-/// or remove the directory"; a finished run is replaced.
+/// or remove the directory"; a finished run is replaced (of another
+/// campaign, saying so). A directory without `campaign.json` that holds a
+/// campaign's files is refused ([`refuse_foreign`]), with or without
+/// `--resume`.
 fn prepare(dir: &Dir, meta: &Meta, resume: bool) -> Result<(), CliError> {
     make_out_dir(dir)?;
     match dir.read_meta()? {
@@ -280,9 +328,13 @@ fn prepare(dir: &Dir, meta: &Meta, resume: bool) -> Result<(), CliError> {
         }
         Some(old) => {
             refuse_unfinished(dir, &old, Some(meta))?;
+            note_replaced(dir, &old, meta);
             dir.clear(true)?;
         }
-        None => dir.clear(!resume)?,
+        None => {
+            refuse_foreign(dir, resume)?;
+            dir.clear(true)?;
+        }
     }
     let json = serde_json::to_string_pretty(meta).map_err(|e| e.to_string())? + "\n";
     write_atomic(&dir.meta(), json.as_bytes())
@@ -530,17 +582,21 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<super::results::Summary, Cl
     // an unfinished run of another campaign there is not overwritten; one of
     // this campaign (an interrupted merge) is: the merge writes its chunks again
     match od.read_meta()? {
-        Some(old) if old != meta => refuse_unfinished(&od, &old, None)?,
-        _ => {}
+        Some(old) if old != meta => {
+            refuse_unfinished(&od, &old, None)?;
+            note_replaced(&od, &old, &meta);
+        }
+        Some(_) => {}
+        None => refuse_foreign(&od, false)?,
     }
     od.clear(true)?;
     let json = serde_json::to_string_pretty(&meta).map_err(|e| e.to_string())? + "\n";
     write_atomic(&od.meta(), json.as_bytes())?;
     for c in 0..meta.n_chunks {
-        let src = Dir(by_k[(c % n) as usize].unwrap().clone()).chunk(c);
-        let bytes = std::fs::read(&src)
-            .map_err(|e| format!("merge: chunk {c} missing: {}: {e}", src.display()))?;
-        write_atomic(&od.chunk(c), &bytes)?;
+        let text = Dir(by_k[(c % n) as usize].unwrap().clone())
+            .read_chunk(&meta, c)
+            .map_err(|e| format!("merge: chunk {c}: {e}"))?;
+        write_atomic(&od.chunk(c), text.as_bytes())?;
     }
     super::results::finalise(out)
 }

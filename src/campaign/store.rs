@@ -36,6 +36,16 @@ pub const RESULT_FILES: [&str; 9] = [
     "sizing.svg",
 ];
 
+/// Largest `campaign.json` [bytes]: the scenario and its RAO table, each
+/// at its bound, the table's text at most doubled by JSON escaping, and
+/// 1 MiB for the rest (**assumed**).
+pub const MAX_META_BYTES: u64 =
+    crate::cli::campaign::MAX_SCENARIO_BYTES + 2 * crate::cli::sea::MAX_RAO_CSV_BYTES + (1 << 20);
+
+/// Largest field of a chunk row [bytes], **assumed**: a number in Rust's
+/// shortest round-trip form is ≤ 24 characters, a criterion name ≤ 32.
+pub const MAX_FIELD_BYTES: u64 = 64;
+
 /// `campaign.json`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -101,10 +111,10 @@ impl Dir {
     /// Read `campaign.json`, if there is one.
     pub fn read_meta(&self) -> Result<Option<Meta>, CliError> {
         let p = self.meta();
-        match std::fs::read_to_string(&p) {
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
-            Err(e) => Err(CliError::io(format!("{}: {e}", p.display()))),
-            Ok(s) => serde_json::from_str(&s).map(Some).map_err(|e| {
+        match crate::input::read_text_or_not_found(&p, MAX_META_BYTES, "a campaign.json") {
+            Ok(None) => Ok(None),
+            Err(e) => Err(CliError::usage(e)),
+            Ok(Some(s)) => serde_json::from_str(&s).map(Some).map_err(|e| {
                 CliError::usage(format!(
                     "{}: not a campaign of this elektrail version: {e}",
                     p.display()
@@ -113,7 +123,38 @@ impl Dir {
         }
     }
 
-    /// Remove results, markers and (when `chunks`) the chunk files.
+    /// What of a campaign's own files (results, `manifest.json`, shard
+    /// marks, anything under `chunks/`) `dir` holds, by name (at most a
+    /// few): a directory without `campaign.json` that holds any is not
+    /// this program's to write into.
+    pub fn campaign_like_files(&self) -> Vec<String> {
+        let mut found: Vec<String> = std::iter::once("manifest.json")
+            .chain(RESULT_FILES)
+            .filter(|f| self.0.join(f).exists())
+            .map(String::from)
+            .collect();
+        let names = |d: &Path| -> Vec<String> {
+            std::fs::read_dir(d)
+                .into_iter()
+                .flatten()
+                .flatten()
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect()
+        };
+        found.extend(
+            names(&self.0)
+                .into_iter()
+                .filter(|n| n.starts_with("shard-") && n.ends_with(".done")),
+        );
+        let mut chunks = names(&self.chunks());
+        chunks.sort();
+        found.extend(chunks.into_iter().map(|n| format!("chunks/{n}")));
+        found
+    }
+
+    /// Remove results, markers and (when `chunks`) the chunk files: only
+    /// the program's own names (`NNNNNNNN.csv`, `.partial` temporaries),
+    /// never another file under `chunks/`.
     pub fn clear(&self, chunks: bool) -> Result<(), CliError> {
         let rm = |p: &Path| match std::fs::remove_file(p) {
             Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
@@ -136,7 +177,7 @@ impl Dir {
         if let Ok(rd) = std::fs::read_dir(self.chunks()) {
             for e in rd.flatten() {
                 let n = e.file_name().to_string_lossy().to_string();
-                if chunks || n.ends_with(".partial") {
+                if (chunks && is_chunk_name(&n)) || n.ends_with(".partial") {
                     rm(&e.path())?;
                 }
             }
@@ -144,10 +185,31 @@ impl Dir {
         Ok(())
     }
 
+    /// Largest chunk file of `meta` [bytes]: its header and `chunk_size`
+    /// rows of [`MAX_FIELD_BYTES`] per column (a chunk row is ≈ 500 bytes
+    /// for 25 columns, the bound 1.6 kB).
+    pub fn max_chunk_bytes(meta: &Meta) -> u64 {
+        let columns = super::record::header(&meta.criteria).split(',').count() as u64;
+        (meta.chunk_size + 1).saturating_mul(columns.saturating_mul(MAX_FIELD_BYTES))
+    }
+
+    /// The text of chunk `c` of `meta`, at most [`Self::max_chunk_bytes`]
+    /// (a chunk with a 300 MB line fails after reading that many bytes).
+    pub fn read_chunk(&self, meta: &Meta, c: u64) -> Result<String, String> {
+        crate::input::read_text(&self.chunk(c), Self::max_chunk_bytes(meta), "a chunk file")
+    }
+
     /// Chunks present.
     pub fn has_chunk(&self, c: u64) -> bool {
         self.chunk(c).is_file()
     }
+}
+
+/// Whether `name` is a chunk file's (`NNNNNNNN.csv`, [`Dir::chunk`]).
+pub fn is_chunk_name(name: &str) -> bool {
+    name.len() == 12
+        && name.ends_with(".csv")
+        && name.as_bytes()[..8].iter().all(u8::is_ascii_digit)
 }
 
 /// Write `bytes` to `path` through the one output module

@@ -43,21 +43,16 @@ pub struct CampaignArgs {
     pub sample_inputs: Option<u64>,
 }
 
+/// Largest scenario file [bytes]: 4 MiB, **assumed** (the shipped
+/// scenarios are ≤ 10 kB; the text is recorded in campaign.json).
+pub const MAX_SCENARIO_BYTES: u64 = 4 << 20;
+
 /// Read the scenario text and its label.
 pub fn load(path: Option<&std::path::Path>) -> Result<(String, String), CliError> {
     match path {
         None => Ok((DEFAULT_SCENARIO.to_string(), DEFAULT_LABEL.to_string())),
         Some(p) => {
-            let meta = std::fs::metadata(p).map_err(|e| format!("{}: {e}", p.display()))?;
-            if meta.len() > 4 << 20 {
-                return Err(format!(
-                    "{}: {} bytes: a scenario file may be at most 4 MiB",
-                    p.display(),
-                    meta.len()
-                )
-                .into());
-            }
-            let text = std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?;
+            let text = crate::input::read_text(p, MAX_SCENARIO_BYTES, "a scenario file")?;
             Ok((text, p.display().to_string()))
         }
     }

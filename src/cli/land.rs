@@ -353,14 +353,13 @@ pub fn replay_inputs<I: ReplayInputs>(
                 .map_err(|e| CliError::usage(format!("--inputs {name}: {e}")))?,
         )
     };
-    let text = std::io::read_to_string(std::io::Read::take(reader, MAX_INPUTS_BYTES + 1))
-        .map_err(|e| CliError::usage(format!("--inputs {name}: {e}")))?;
-    if text.len() as u64 > MAX_INPUTS_BYTES {
-        return Err(CliError::usage(format!(
-            "--inputs {name}: more than {} MiB: a record is at most that (a BEM preset's is ≈ 5 MiB)",
-            MAX_INPUTS_BYTES >> 20
-        )));
-    }
+    let text = crate::input::read_text_from(
+        reader,
+        &name,
+        MAX_INPUTS_BYTES,
+        "a record (a BEM preset's is ≈ 5 MiB)",
+    )
+    .map_err(|e| CliError::usage(format!("--inputs {e}")))?;
     let mut r = replay::from_json::<I>(&text)
         .map_err(|e| CliError::usage(format!("--inputs {name}: {e}")))?;
     drop(text);
@@ -398,8 +397,8 @@ pub fn inputs(a: &LandArgs) -> Result<(LandingInputs, u64, Vec<String>), CliErro
         ..LandingInputs::default()
     };
     if let Some(p) = &a.tolerances {
-        let text = std::fs::read_to_string(p)
-            .map_err(|e| CliError::usage(format!("--tolerances {}: {e}", p.display())))?;
+        let text = crate::input::read_text(p, super::MAX_TOML_BYTES, "a tolerance file")
+            .map_err(|e| CliError::usage(format!("--tolerances {e}")))?;
         i.tolerances = toml::from_str::<Tolerances>(&text)
             .map_err(|e| CliError::usage(format!("--tolerances {}: {e}", p.display())))?;
     }

@@ -20,6 +20,10 @@ pub struct MergeArgs {
     /// the report goes to stderr.
     #[arg(long)]
     pub json: bool,
+    /// Accepted as `campaign --quiet` is (a merge draws no progress bar, so
+    /// it changes nothing): the same flags work for both commands.
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 pub fn run(a: &MergeArgs) -> Result<Verdict, CliError> {

@@ -20,13 +20,17 @@ use elektrail_model::Parameters;
 
 use verdict::CliError;
 
+/// Largest `--params` / `--tolerances` TOML file [bytes]: 4 MiB, **assumed**
+/// (the full parameter set is ≈ 5 kB).
+pub const MAX_TOML_BYTES: u64 = 4 << 20;
+
 /// Load parameters from a TOML file, or the paper's defaults.
 pub fn load_params(path: Option<&Path>) -> Result<Parameters, CliError> {
     match path {
         None => Ok(Parameters::default()),
         Some(p) => {
-            let s = std::fs::read_to_string(p)
-                .map_err(|e| CliError::usage(format!("--params {}: {e}", p.display())))?;
+            let s = crate::input::read_text(p, MAX_TOML_BYTES, "a parameter file")
+                .map_err(|e| CliError::usage(format!("--params {e}")))?;
             Parameters::from_toml_str(&s).map_err(|e| {
                 let msg = e.to_string();
                 let hint = msg

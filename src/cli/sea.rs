@@ -226,7 +226,11 @@ impl SeaArgs {
         }
         let spectrum = match (&self.spectrum_csv, self.hs, self.tp) {
             (Some(path), _, _) => Spectrum::Tabulated(
-                TabulatedSpectrum::from_csv_path(path)
+                crate::input::read_text(path, MAX_RAO_CSV_BYTES, "a spectrum table")
+                    .and_then(|t| {
+                        TabulatedSpectrum::from_csv_str(&t, &path.display().to_string())
+                            .map_err(|e| e.to_string())
+                    })
                     .map_err(|e| CliError::usage(format!("--spectrum-csv: {e}")))?,
             ),
             (None, Some(hs), Some(tp)) => {
@@ -259,14 +263,19 @@ impl SeaArgs {
     fn response(&self) -> Result<ResponseModel, CliError> {
         Ok(match (&self.rao_csv, &self.hydro_json) {
             (Some(path), _) => {
-                let text = std::fs::read_to_string(path)
-                    .map_err(|e| CliError::usage(format!("--rao-csv: {}: {e}", path.display())))?;
+                let text =
+                    read_rao_csv(path).map_err(|e| CliError::usage(format!("--rao-csv: {e}")))?;
                 rao_csv_response(&text, &path.display().to_string(), self.rao_mirror)
                     .map_err(|e| CliError::usage(format!("--rao-csv: {e}")))?
             }
             (None, Some(path)) => {
-                let db = HydroDb::from_json_path(path)
-                    .map_err(|e| CliError::usage(format!("--hydro-json: {e}")))?;
+                let db =
+                    crate::input::read_text(path, MAX_RAO_CSV_BYTES, "a hydrodynamic database")
+                        .and_then(|t| {
+                            HydroDb::from_json_str(&t, &path.display().to_string())
+                                .map_err(|e| e.to_string())
+                        })
+                        .map_err(|e| CliError::usage(format!("--hydro-json: {e}")))?;
                 let b_v = self.viscous_damping()?.unwrap_or(db.viscous_damping);
                 ResponseModel::Table(
                     db.rao_set(&b_v, &RaoGridOptions::default())
@@ -474,6 +483,18 @@ pub fn validity_warnings(config: &PlatformMotionConfig) -> Result<Vec<String>, C
         }
     }
     Ok(warnings)
+}
+
+/// Largest RAO table file (`--rao-csv`, a scenario's `rao_csv`, whose text
+/// is recorded in campaign.json): 64 MiB, **assumed** (a BEM database's six
+/// DOFs on 200 frequencies × 72 headings are ≈ 7 MB of CSV).
+pub const MAX_RAO_CSV_BYTES: u64 = 64 << 20;
+
+/// The text of the RAO table file `path`, at most [`MAX_RAO_CSV_BYTES`]
+/// (`/dev/zero` fails after that many bytes): the one reader of
+/// `--rao-csv` and a scenario's `rao_csv`. Errors name the file.
+pub fn read_rao_csv(path: &std::path::Path) -> Result<String, String> {
+    crate::input::read_text(path, MAX_RAO_CSV_BYTES, "an RAO table")
 }
 
 /// An RAO table CSV's text (`name` in errors: its file) as the platform
