@@ -451,7 +451,8 @@ min_probability = 1e-3
 /// The synthetic landings with about 30 % of the samples judged without a
 /// landing (`w20_m_s`, the campaign's wind limit: no stop, no capture), in
 /// the sea states above Hs 1 m about 5 % of the attempted ones waved off
-/// (a stop, no capture), and a calm fixed-ground stop of its own.
+/// (a stop 5 m past the drawn one, no capture), and a calm fixed-ground
+/// stop of its own.
 struct PartlyAttempted;
 
 const PARTLY_STOP_M: f64 = 23.456;
@@ -479,6 +480,9 @@ impl Evaluator for PartlyAttempted {
             o.success = false;
             o.first_failed = Some("dx".into());
             o.capture_time_s = f64::NAN;
+            // the empty carriage's stop, here past every loaded one: a rail
+            // over all attempted stops would be a wave-off's (rv10 M1)
+            o.stop_x_m += 5.0;
         }
         Ok(o)
     }
@@ -486,8 +490,10 @@ impl Evaluator for PartlyAttempted {
 
 /// Review rv9 F1/F3: with samples over the wind limit in every sea state,
 /// sizing.csv sizes each state over its attempted samples (the
-/// ⌈0.99·attempted⌉-th smallest stop and capture time of a direct
-/// evaluation), reports the not-attempted share beside it, and sizing.svg
+/// ⌈0.99·attempted⌉-th smallest capture time of a direct evaluation; the
+/// rail: the ⌈0.99·captured⌉-th smallest stop of the captured landings, the
+/// wave-offs' empty carriages' farthest stop beside it, review rv10 M1),
+/// reports the not-attempted share beside it, and sizing.svg
 /// says so, with the evaluator's calm fixed-ground stop and the paper's
 /// L_l as labelled lines. The
 /// earlier sizing counted every sample: with 30 % without a stop it was
@@ -502,28 +508,41 @@ fn sizing_is_over_the_attempted_samples_with_the_share_not_attempted() {
     let mut lines = csv.lines();
     let head: Vec<&str> = lines.next().unwrap().split(',').collect();
     let col = |name: &str| head.iter().position(|h| *h == name).unwrap();
-    let (mut window_unreached, mut not_total) = (0, 0);
+    let (mut window_unreached, mut not_total, mut past_rail) = (0, 0, 0);
     for (ci, c) in plan.conditions.iter().enumerate() {
         let row: Vec<&str> = lines.next().unwrap().split(',').collect();
         let (mut stops, mut caps, mut not) = (vec![], vec![], 0u64);
+        let mut empty_max = f64::NEG_INFINITY;
         for j in 0..plan.samples_per_condition {
             let o = PartlyAttempted
                 .evaluate(c, &plan.sample(ci as u64 * plan.samples_per_condition + j))
                 .unwrap();
             if o.first_failed.as_deref() == Some("w20_m_s") {
                 not += 1;
-            } else {
+            } else if o.capture_time_s.is_finite() {
                 stops.push(o.stop_x_m);
-                caps.extend(Some(o.capture_time_s).filter(|t| t.is_finite()));
+                caps.push(o.capture_time_s);
+            } else {
+                empty_max = empty_max.max(o.stop_x_m);
             }
         }
         let n = plan.samples_per_condition;
         assert!(not > 10 && not < n - 10, "{not} of {n} not attempted");
         stops.sort_by(f64::total_cmp);
         caps.sort_by(f64::total_cmp);
-        let k = (0.99 * stops.len() as f64).ceil() as usize;
+        let attempted = (n - not) as usize;
+        let k = (0.99 * attempted as f64).ceil() as usize;
         let num = |name: &str| row[col(name)].parse::<f64>().unwrap();
-        assert_eq!(num("rail_needed_m"), stops[k - 1], "condition {ci}");
+        // the rail: over the captured landings (rv10 M1)
+        let kc = (0.99 * stops.len() as f64).ceil() as usize;
+        assert_eq!(num("rail_needed_m"), stops[kc - 1], "condition {ci}");
+        assert_eq!(num("captured"), stops.len() as f64);
+        if empty_max.is_finite() {
+            assert_eq!(num("uncaptured_stop_max_m"), empty_max, "condition {ci}");
+            past_rail += usize::from(empty_max > stops[kc - 1]);
+        } else {
+            assert_eq!(row[col("uncaptured_stop_max_m")], "", "condition {ci}");
+        }
         match caps.get(k - 1) {
             Some(&t) => assert_eq!(num("window_needed_s"), t, "condition {ci}"),
             None => {
@@ -541,7 +560,9 @@ fn sizing_is_over_the_attempted_samples_with_the_share_not_attempted() {
     }
     let svg = std::fs::read_to_string(d.join("sizing.svg")).unwrap();
     for text in [
-        "99.0 % of the attempted landings, per sea state",
+        "of the carriages of the captured landings stop",
+        "window capturing 99.0 % of the attempted landings",
+        "farthest stop of an empty carriage",
         "paper L_l = 19.3 m",
         "calm fixed-ground landing stops at 23.46 m",
         "rail length needed [m]",
@@ -551,6 +572,8 @@ fn sizing_is_over_the_attempted_samples_with_the_share_not_attempted() {
         assert!(svg.contains(text), "sizing.svg lacks `{text}`");
     }
     assert!(window_unreached > 0 && window_unreached < 3);
+    // the case a rail over every attempted stop gets wrong is exercised
+    assert!(past_rail > 0, "no sea state with a wave-off past the rail");
     // failure_modes.svg's legend names the not-attempted mode with its total
     let svg = std::fs::read_to_string(d.join("failure_modes.svg")).unwrap();
     let w20 = format!("w20_m_s ({not_total}, not attempted)");

@@ -583,7 +583,7 @@ fn campaign_and_merge_json_summaries() {
     assert!(j["verdict"]["text"]
         .as_str()
         .unwrap()
-        .contains("campaign complete: 48 landings"));
+        .contains("campaign complete: 48 samples (48 landings attempted)"));
     assert_eq!(j["landings_run"], 48);
     assert_eq!(j["threads"], 2);
     assert_eq!(j["complete"], true);

@@ -260,27 +260,29 @@ where
 /// colours of maximum contrast" without white and black (K. L. Kelly, Color
 /// Engineering 3(6)), ordered so that the landing's frequent modes (the wind
 /// limit `w20_m_s` grey, `sink_rate_m_s` red, `dz_m` blue, `dpitch_rad`
-/// light blue) differ most. A 21st and later mode repeats a colour with a
-/// black outline.
+/// light blue) differ most, and no reddish colour beside the red at the
+/// 4th (`dvx_m_s`, yellow green) and 14th (e.g. `approach_wind`, yellowish
+/// brown) places. A 21st and later mode repeats a colour with a black
+/// outline.
 pub const CATEGORICAL: [RGBColor; 20] = [
     RGBColor(0x84, 0x84, 0x82), // grey
     RGBColor(0xF3, 0xC3, 0x00), // yellow
     RGBColor(0x87, 0x56, 0x92), // purple
-    RGBColor(0xF3, 0x84, 0x00), // orange
+    RGBColor(0x8D, 0xB6, 0x00), // yellow green
     RGBColor(0xBE, 0x00, 0x32), // red
     RGBColor(0x00, 0x67, 0xA5), // blue
     RGBColor(0x00, 0x88, 0x56), // green
     RGBColor(0xA1, 0xCA, 0xF1), // light blue
     RGBColor(0xE6, 0x8F, 0xAC), // purplish pink
     RGBColor(0x88, 0x2D, 0x17), // reddish brown
-    RGBColor(0x8D, 0xB6, 0x00), // yellow green
+    RGBColor(0xF3, 0x84, 0x00), // orange
     RGBColor(0x60, 0x4E, 0x97), // violet
     RGBColor(0xC2, 0xB2, 0x80), // buff
-    RGBColor(0xF9, 0x93, 0x79), // yellowish pink
+    RGBColor(0x65, 0x45, 0x22), // yellowish brown
     RGBColor(0xF6, 0xA6, 0x00), // orange yellow
     RGBColor(0xB3, 0x44, 0x6C), // purplish red
     RGBColor(0xDC, 0xD3, 0x00), // greenish yellow
-    RGBColor(0x65, 0x45, 0x22), // yellowish brown
+    RGBColor(0xF9, 0x93, 0x79), // yellowish pink
     RGBColor(0xE2, 0x58, 0x22), // reddish orange
     RGBColor(0x2B, 0x3D, 0x26), // olive green
 ];
@@ -397,16 +399,25 @@ where
             )
         })
         .collect();
-    let label_px = 10 + 7 * labels.iter().map(|l| l.len()).max().unwrap_or(4) as u32;
+    // the rotated labels' length (about 5 px per character at 12 px)
+    let label_px = 8 + 5 * labels.iter().map(|l| l.len()).max().unwrap_or(4) as u32;
     let mut ch = ChartBuilder::on(&chart_area)
         .margin(15)
-        .x_label_area_size(label_px + 30)
+        .x_label_area_size(label_px + 18)
         .y_label_area_size(60)
         .build_cartesian_2d(-0.5..(n as f64 - 0.5), 0.0..max * 1.05)
         .map_err(e)?;
     ch.configure_mesh()
         .x_desc("sea state (Hs [m] / Tp [s]; T = take-off)")
         .y_desc("failed samples [count]")
+        // counts: whole-number ticks only (a fractional tick left blank)
+        .y_label_formatter(&|v: &f64| {
+            if (v - v.round()).abs() < 1e-9 {
+                format!("{}", v.round() as i64)
+            } else {
+                String::new()
+            }
+        })
         .x_labels(0)
         .disable_x_mesh()
         .draw()

@@ -81,7 +81,9 @@ impl ConditionSummary {
 /// refused by the aircraft model) has no stop and no capture, and no rail or
 /// window could change that, so it is counted apart ([`Self::not_attempted`],
 /// [`Self::not_attempted_fraction`]) instead of making every windy sea state
-/// "not reached".
+/// "not reached". Of the attempted landings, only the captured ones size
+/// the rail (their carriages stop an aircraft); the others' empty carriages
+/// are reported beside it ([`Self::uncaptured_stop_max_m`]).
 #[derive(Debug, Clone, Serialize)]
 pub struct Sizing {
     pub target_success: f64,
@@ -93,16 +95,31 @@ pub struct Sizing {
     /// Share of the condition's samples not attempted [-] (0 … 1): the
     /// share of the sea state's time the landing is not attempted.
     pub not_attempted_fraction: f64,
-    /// Shortest rail on which at least the target share of the *attempted*
-    /// samples' carriages stop (loaded after a capture, or empty after a
-    /// wave-off — both must stop on the rail) [m]: the
-    /// ⌈target·attempted⌉-th smallest stop position. The carriage's motion
-    /// does not depend on the rail length simulated (it only judges
+    /// Shortest rail on which at least the target share of the carriages
+    /// that have to stop an aircraft stop [m]. A landing: over the
+    /// *captured* landings of the attempted ones ([`Self::captured`]), the
+    /// ⌈target·captured⌉-th smallest stop position; an uncaptured landing's
+    /// `stop_x_m` is the empty carriage's (a wave-off) or its start (never
+    /// launched), shorter than a loaded one, so it is never part of this
+    /// quantile (it is reported apart, [`Self::uncaptured_stop_max_m`]). A
+    /// take-off: over the attempted take-offs, the ⌈target·attempted⌉-th
+    /// smallest stop of the carriage after the release. The carriage's
+    /// motion does not depend on the rail length simulated (it only judges
     /// `stop_x_m`), so a stop past its end is the rail that sample needs; a
-    /// sample without a stop position counts as longer than any. None ("not
-    /// reached") when that order statistic is such a sample, or when nothing
-    /// was attempted.
+    /// carriage without a stop position counts as longer than any. None when
+    /// that order statistic is such a carriage ("not reached"), when no
+    /// landing was captured ("none captured") or nothing was attempted.
     pub rail_needed_m: Option<f64>,
+    /// Attempted landings captured inside the simulated window: the `n` of
+    /// the landing's rail quantile (None for a take-off).
+    pub captured: Option<u64>,
+    /// The farthest stop of the carriages of the attempted landings that
+    /// were not captured (the empty carriage after a wave-off; a carriage
+    /// never launched stays at its start) [m]: the rail must hold these
+    /// too, so it is reported beside [`Self::rail_needed_m`] — not folded
+    /// into it, a maximum is not a quantile. None for a take-off or when
+    /// every attempted landing was captured (or none has a stop position).
+    pub uncaptured_stop_max_m: Option<f64>,
     /// Fraction of *all* the condition's samples captured inside the
     /// simulated window (None for a take-off: nothing is captured).
     pub captured_fraction: Option<f64>,
@@ -123,9 +140,15 @@ pub struct Sizing {
 pub enum SizingStatus {
     /// Sized: the value is the order statistic.
     Reached,
-    /// Fewer than the target share of the attempted samples have a stop
-    /// position / were captured inside the simulated window.
+    /// Rail: more than 1 − target of the carriages sized (a landing's:
+    /// the captured ones) have no stop position. Window: fewer than the
+    /// target share of the attempted landings were captured inside the
+    /// simulated window.
     NotReached,
+    /// Rail of a landing: landings were attempted, none was captured, so
+    /// no carriage stopped an aircraft: nothing to size (never a number
+    /// from the empty carriages' stops).
+    NoneCaptured,
     /// No sample of the condition was attempted: nothing to size.
     NoneAttempted,
     /// A take-off's window: nothing is captured.
@@ -138,6 +161,7 @@ impl SizingStatus {
         match self {
             Self::Reached => "reached",
             Self::NotReached => "not_reached",
+            Self::NoneCaptured => "none_captured",
             Self::NoneAttempted => "none_attempted",
             Self::NotApplicable => "not_applicable",
         }
@@ -147,6 +171,7 @@ impl SizingStatus {
         match (self, value) {
             (Self::Reached, Some(v)) => format!("{v:.decimals$}"),
             (Self::NotReached, _) => "not reached".into(),
+            (Self::NoneCaptured, _) => "none captured".into(),
             (Self::NoneAttempted, _) => "none attempted".into(),
             _ => "-".into(),
         }
@@ -165,7 +190,11 @@ impl Sizing {
     }
     /// Whether [`Self::rail_needed_m`] was reached.
     pub fn rail_status(&self) -> SizingStatus {
-        self.status(self.rail_needed_m)
+        if self.rail_needed_m.is_none() && self.attempted > 0 && self.captured == Some(0) {
+            SizingStatus::NoneCaptured
+        } else {
+            self.status(self.rail_needed_m)
+        }
     }
     /// Whether [`Self::window_needed_s`] was reached (not applicable to a take-off).
     pub fn window_status(&self) -> SizingStatus {
@@ -235,30 +264,42 @@ fn sizing(recs: &[&Record], target: f64, takeoff: bool) -> Sizing {
         }
     }
     let m = attempted.len();
-    // the k-th smallest of the attempted samples (1-based)
-    let k = ((target * m as f64) - 1e-9).ceil().max(1.0) as usize;
-    let mut stops: Vec<f64> = attempted
+    // the ⌈target·len⌉-th smallest of `v` (1-based; `v` sorted, `of` the
+    // samples it is over, those missing from `v` longer than any)
+    let kth = |v: &[f64], of: usize| {
+        let k = ((target * of as f64) - 1e-9).ceil().max(1.0) as usize;
+        if of == 0 {
+            None
+        } else {
+            v.get(k - 1).copied()
+        }
+    };
+    let sorted = |it: &mut dyn Iterator<Item = f64>| {
+        let mut v: Vec<f64> = it.filter(|x| x.is_finite()).collect();
+        v.sort_by(f64::total_cmp);
+        v
+    };
+    let caps = sorted(&mut attempted.iter().map(|r| r.capture_time_s));
+    // the carriages that stop an aircraft: a take-off's every attempted
+    // one, a landing's the captured ones
+    let (loaded, empty): (Vec<&Record>, Vec<&Record>) = attempted
         .iter()
-        .map(|r| r.stop_x_m)
-        .filter(|x| x.is_finite())
-        .collect();
-    stops.sort_by(f64::total_cmp);
-    let mut caps: Vec<f64> = attempted
-        .iter()
-        .map(|r| r.capture_time_s)
-        .filter(|t| t.is_finite())
-        .collect();
-    caps.sort_by(f64::total_cmp);
-    let get = |v: &[f64]| if m == 0 { None } else { v.get(k - 1).copied() };
+        .partition(|r| takeoff || r.capture_time_s.is_finite());
+    let stops = sorted(&mut loaded.iter().map(|r| r.stop_x_m));
+    let empty_max = sorted(&mut empty.iter().map(|r| r.stop_x_m))
+        .last()
+        .copied();
     Sizing {
         target_success: target,
         attempted: m as u64,
         not_attempted,
         not_attempted_fraction: (n - m) as f64 / n.max(1) as f64,
-        rail_needed_m: get(&stops),
+        rail_needed_m: kth(&stops, loaded.len()),
+        captured: (!takeoff).then_some(loaded.len() as u64),
+        uncaptured_stop_max_m: if takeoff { None } else { empty_max },
         captured_fraction: (!takeoff).then(|| caps.len() as f64 / n.max(1) as f64),
         captured_fraction_of_attempted: (!takeoff && m > 0).then(|| caps.len() as f64 / m as f64),
-        window_needed_s: if takeoff { None } else { get(&caps) },
+        window_needed_s: if takeoff { None } else { kth(&caps, m) },
     }
 }
 
@@ -567,19 +608,23 @@ pub fn summary_csv(s: &Summary) -> String {
 }
 
 /// `sizing.csv`, one row per condition. The first twelve columns are the
-/// original ones (same names and order; `rail_needed_m` and
-/// `window_needed_s` are now sized on the attempted samples, see
-/// [`Sizing`]); the columns after `t_sync_s` were added: `n`, `attempted`,
+/// original ones (same names and order; `window_needed_s` is now sized on
+/// the attempted samples, a landing's `rail_needed_m` on its captured ones,
+/// see [`Sizing`]); the columns after `t_sync_s` were added: `n`, `attempted`,
 /// `not_attempted_fraction`, `not_attempted_reasons` (`reason=count;…`),
 /// `p_success_of_attempted`, `fixed_ground_stop_m` (the
 /// calm fixed-ground stop of this model: the like-for-like reference of
 /// `rail_needed_m`), `rail_status`, `captured_fraction_of_attempted`,
-/// `window_status` (`reached`, `not_reached`, `none_attempted`,
-/// `not_applicable`: [`SizingStatus`]).
+/// `window_status` (`reached`, `not_reached`, `none_captured` (rail only),
+/// `none_attempted`, `not_applicable`: [`SizingStatus`]), `captured` (the
+/// attempted landings captured: the `n` of a landing's `rail_needed_m`, which
+/// is over the captured landings only; empty for a take-off) and
+/// `uncaptured_stop_max_m` (the farthest stop of the empty carriages of the
+/// attempted landings not captured, reported beside the rail, not in it).
 pub fn sizing_csv(s: &Summary) -> String {
     let mut out = String::from(
         "condition,operation,hs_m,tp_s,target_success,p_success,rail_needed_m,captured_fraction,window_needed_s,paper_rail_m,model_fixed_ground_rail_m,t_sync_s,\
-         n,attempted,not_attempted_fraction,not_attempted_reasons,p_success_of_attempted,fixed_ground_stop_m,rail_status,captured_fraction_of_attempted,window_status\n",
+         n,attempted,not_attempted_fraction,not_attempted_reasons,p_success_of_attempted,fixed_ground_stop_m,rail_status,captured_fraction_of_attempted,window_status,captured,uncaptured_stop_max_m\n",
     );
     for c in &s.conditions {
         let takeoff = c.operation == "takeoff";
@@ -590,7 +635,7 @@ pub fn sizing_csv(s: &Summary) -> String {
         };
         let z = &c.sizing;
         out.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             c.condition,
             c.operation,
             c.hs_m,
@@ -613,6 +658,8 @@ pub fn sizing_csv(s: &Summary) -> String {
             z.rail_status().name(),
             opt(z.captured_fraction_of_attempted),
             z.window_status().name(),
+            z.captured.map(|c| c.to_string()).unwrap_or_default(),
+            opt(z.uncaptured_stop_max_m),
         ));
     }
     out
@@ -792,12 +839,13 @@ pub fn report(s: &Summary) -> String {
     let mut o = String::new();
     let _ = writeln!(
         o,
-        "{:>9} {:>6} {:>6} {:>8} {:>6}  {:>24}  {:>22}  {:>14}  {:>14}  not attempted",
+        "{:>9} {:>6} {:>6} {:>8} {:>6} {:>8}  {:>24}  {:>22}  {:>14}  {:>14}  not attempted",
         "operation",
         "Hs[m]",
         "Tp[s]",
         "P(occ)",
         "n",
+        "captured",
         "P(success) [95% Wilson]",
         "most frequent failure",
         "rail[m]*",
@@ -828,7 +876,7 @@ pub fn report(s: &Summary) -> String {
         };
         let _ = writeln!(
             o,
-            "{:>9} {:>6.2} {:>6.2} {:>8} {:>6}  {:>7.4} [{:.4}, {:.4}]  {:>22}  {:>14}  {:>14}  {}{}",
+            "{:>9} {:>6.2} {:>6.2} {:>8} {:>6} {:>8}  {:>7.4} [{:.4}, {:.4}]  {:>22}  {:>14}  {:>14}  {}{}",
             c.operation,
             c.hs_m,
             c.tp_s,
@@ -836,6 +884,7 @@ pub fn report(s: &Summary) -> String {
                 .map(|p| format!("{p:.4}"))
                 .unwrap_or_else(|| "-".into()),
             c.n,
+            z.captured.map(|n| n.to_string()).unwrap_or_else(|| "-".into()),
             c.success.p,
             c.success.lo,
             c.success.hi,
@@ -914,11 +963,25 @@ pub fn report(s: &Summary) -> String {
         .iter()
         .filter(|c| c.sizing.rail_status() == SizingStatus::NotReached)
         .count();
+    let none_captured = count("landing", &|z| {
+        z.rail_status() == SizingStatus::NoneCaptured
+    });
+    // the empty carriages of the uncaptured landings: the farthest stop, and
+    // the sea states where it lies beyond the rail sized on the captured ones
+    let uncaptured_max = s
+        .conditions
+        .iter()
+        .filter_map(|c| c.sizing.uncaptured_stop_max_m)
+        .fold(f64::NAN, f64::max);
+    let uncaptured_beyond = count(
+        "landing",
+        &|z| matches!((z.uncaptured_stop_max_m, z.rail_needed_m), (Some(u), Some(r)) if u > r),
+    );
     let ops = operations(s);
-    let noun = match (ops.contains(&"landing"), ops.contains(&"takeoff")) {
-        (true, true) => "landings / take-offs",
-        (false, true) => "take-offs",
-        _ => "landings",
+    let sized_carriages = match (ops.contains(&"landing"), ops.contains(&"takeoff")) {
+        (true, true) => "captured landings / attempted take-offs",
+        (false, true) => "attempted take-offs",
+        _ => "captured landings",
     };
     let weighted: Vec<String> = ops
         .iter()
@@ -952,13 +1015,15 @@ pub fn report(s: &Summary) -> String {
     };
     let _ = writeln!(
         o,
-        "sizing per sea state for {:.1} % of the attempted {noun} (rail[m]*, window[s]*: the stop position / capture time at that share of the attempted samples, not a length giving P(success) >= {target}); {not_attempted_line}",
+        "sizing per sea state (rail[m]*: the stop position of {:.1} % of the carriages that stop an aircraft — a landing's over its captured landings, the `captured` column, a take-off's over the attempted ones; window[s]*: the capture time of {:.1} % of the attempted landings; neither a length giving P(success) >= {target}); {not_attempted_line}",
+        100.0 * target,
         100.0 * target,
     );
     let _ = writeln!(
         o,
-        "  rail for {:.1} % of the attempted carriages to stop, the largest over the sea states: {} (the calm fixed-ground landing of this model stops at {}, the like-for-like reference; eq. 27–30 lengths: paper L_l {} m, this model L_l {:.2} m, L_t {:.2} m, L {:.2} m = the rail simulated); {} sea state(s) not reached (more than {:.1} % of the attempted samples without a stop position)",
+        "  rail for {:.1} % of the carriages of the {} to stop, the largest over the sea states: {} (the calm fixed-ground landing of this model stops at {}, the like-for-like reference; eq. 27–30 lengths: paper L_l {} m, this model L_l {:.2} m, L_t {:.2} m, L {:.2} m = the rail simulated); {} sea state(s) not reached (more than {:.1} % of those carriages without a stop position){}",
         100.0 * target,
+        sized_carriages,
         rail_needed,
         s.fixed_ground_stop_m.map(|x| format!("{x:.2} m")).unwrap_or_else(|| "-".into()),
         s.paper_rail_landing_m,
@@ -967,7 +1032,18 @@ pub fn report(s: &Summary) -> String {
         s.model_fixed_ground_system_m,
         rail_unreached,
         100.0 * (1.0 - target),
+        if none_captured > 0 {
+            format!(", {none_captured} with no landing captured (no rail sized: none captured)")
+        } else {
+            String::new()
+        },
     );
+    if uncaptured_max.is_finite() {
+        let _ = writeln!(
+            o,
+            "  the carriages of the landings not captured (empty after a wave-off, or never launched) stop within {uncaptured_max:.2} m (the farthest over the sea states, sizing.csv `uncaptured_stop_max_m`, not part of the rail above); beyond that sea state's rail in {uncaptured_beyond} sea state(s)",
+        );
+    }
     if landings > 0 {
         let _ = writeln!(
             o,
@@ -1229,6 +1305,9 @@ mod tests {
         assert_eq!(z.window_needed_s, None);
         assert_eq!(z.window_status(), SizingStatus::NotReached);
         assert_eq!(z.window_status().shown(z.window_needed_s, 3), "not reached");
+        // the rail is over the 6 captured; the wave-off's empty carriage beside it
+        assert_eq!(z.captured, Some(6));
+        assert_eq!(z.uncaptured_stop_max_m, Some(21.5));
 
         // nothing attempted: nothing to size, said so
         let z = sizing(&refs[..4], 0.99, false);
@@ -1239,5 +1318,63 @@ mod tests {
         let z = sizing(&refs, 0.99, true);
         assert_eq!(z.window_status(), SizingStatus::NotApplicable);
         assert_eq!(z.rail_needed_m, Some(25.0));
+        assert_eq!((z.captured, z.uncaptured_stop_max_m), (None, None));
+    }
+
+    /// Review rv10 M1, /tmp/rv10/aw.toml: every attempted landing fails
+    /// `time_limit`, none captured, the carriage never launched (its stop is
+    /// its start, 1 m). No carriage stopped an aircraft, so there is no rail:
+    /// "none captured", with the empty carriages' 1 m beside it. The earlier
+    /// sizing took the quantile over every attempted stop: a rail of 1.00 m,
+    /// "reached".
+    #[test]
+    fn no_capture_sizes_no_rail_from_the_empty_carriages() {
+        let nan = f64::NAN;
+        let mut recs: Vec<Record> = (0..7).map(|_| rec("approach_wind", nan, nan)).collect();
+        recs.extend((0..3).map(|_| rec("time_limit", 1.0, nan)));
+        let refs: Vec<&Record> = recs.iter().collect();
+        let z = sizing(&refs, 0.99, false);
+        assert_eq!(z.attempted, 3);
+        assert_eq!(z.rail_needed_m, None);
+        assert_eq!(z.rail_status(), SizingStatus::NoneCaptured);
+        assert_eq!(z.rail_status().name(), "none_captured");
+        assert_eq!(z.rail_status().shown(z.rail_needed_m, 2), "none captured");
+        assert_eq!(z.captured, Some(0));
+        assert_eq!(z.uncaptured_stop_max_m, Some(1.0));
+        assert_eq!(z.window_status(), SizingStatus::NotReached);
+    }
+
+    /// Review rv10 M1, a mixed state: 100 captured landings stop at 23.00,
+    /// 23.01 … 23.99 m, 200 wave-offs' empty carriages at 20.00 … 21.99 m.
+    /// The rail is the ⌈0.99·100⌉ = 99th captured stop, 23.98 m; over all
+    /// 300 attempted (the earlier sizing) the 297th is the 97th captured,
+    /// 23.96 m: short. A captured carriage without a stop position counts
+    /// as longer than any, and an empty carriage past the rail is reported,
+    /// never folded into the quantile.
+    #[test]
+    fn the_rail_is_over_the_captured_landings_only() {
+        let nan = f64::NAN;
+        let cap = |i: usize| rec("", 23.0 + 0.01 * i as f64, 0.1);
+        let mut recs: Vec<Record> = (0..100).map(cap).collect();
+        recs.extend((0..200).map(|j| rec("dz_m", 20.0 + 0.01 * j as f64, nan)));
+        let refs: Vec<&Record> = recs.iter().collect();
+        let z = sizing(&refs, 0.99, false);
+        assert_eq!(z.rail_needed_m, Some(23.0 + 0.01 * 98.0));
+        assert_eq!((z.attempted, z.captured), (300, Some(100)));
+        assert_eq!(z.rail_status(), SizingStatus::Reached);
+        assert_eq!(z.uncaptured_stop_max_m, Some(20.0 + 0.01 * 199.0));
+        // an empty carriage beyond every loaded stop: reported, rail unchanged
+        recs.push(rec("dz_m", 30.0, nan));
+        let refs: Vec<&Record> = recs.iter().collect();
+        let z = sizing(&refs, 0.99, false);
+        assert_eq!(z.rail_needed_m, Some(23.0 + 0.01 * 98.0));
+        assert_eq!(z.uncaptured_stop_max_m, Some(30.0));
+        // two captured carriages without a stop (of 102): the 101st is one
+        recs.extend((0..2).map(|_| rec("stop_x_m", nan, 0.1)));
+        let refs: Vec<&Record> = recs.iter().collect();
+        let z = sizing(&refs, 0.99, false);
+        assert_eq!(z.captured, Some(102));
+        assert_eq!(z.rail_needed_m, None);
+        assert_eq!(z.rail_status(), SizingStatus::NotReached);
     }
 }

@@ -229,9 +229,12 @@ pub fn run(a: &CampaignArgs) -> Result<Verdict, CliError> {
             campaign::store::RESULT_FILES.join(", ")
         );
     }
-    let text = if r.summary.is_some() {
+    let text = if let Some(s) = &r.summary {
+        // samples, and of them the landings (take-offs) attempted over the
+        // whole campaign (resumed ones included): the sum of the sizing's n
+        let attempted: u64 = s.conditions.iter().map(|c| c.sizing.attempted).sum();
         format!(
-            "campaign complete: {} {what}, results in {}",
+            "campaign complete: {} samples ({attempted} {what} attempted), results in {}",
             r.shard_samples,
             a.out.display()
         )

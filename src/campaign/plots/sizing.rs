@@ -1,8 +1,13 @@
-//! `sizing.svg`: per sea state, the rail and the synchronisation window the
-//! current design needs for the target share of the *attempted* landings
-//! (take-offs), and beside them the share of the sea state's samples not
-//! attempted (over the wind limit or refused by the aircraft model), which
-//! no rail or window changes. Values from [`crate::campaign::results::Sizing`].
+//! `sizing.svg`: per sea state, the rail the current design needs for the
+//! target share of the carriages that stop an aircraft (a landing's: the
+//! *captured* landings', with the farthest stop of the empty carriages of
+//! the landings not captured beside it; a take-off's: the attempted ones'),
+//! the synchronisation window for the target share of the *attempted*
+//! landings, and the share of the sea state's samples not attempted (over
+//! the wind limit or refused by the aircraft model), which no rail or window
+//! changes. Values from [`crate::campaign::results::Sizing`]. The points of
+//! the sea states sharing an Hs are spread over the Hs axis in Tp order
+//! ([`spread`]), one mark per sea state.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -42,19 +47,10 @@ where
         .first()
         .map(|c| c.sizing.target_success)
         .unwrap_or(0.99);
-    let ops = operations(s);
-    let noun = if ops.len() > 1 {
-        "landings / take-offs"
-    } else if ops == ["takeoff"] {
-        "take-offs"
-    } else {
-        "landings"
-    };
     let root = root
         .titled(
             &format!(
-                "Rail and synchronisation window needed for {:.1} % of the attempted {noun}, per sea state — {}",
-                100.0 * target,
+                "Rail and synchronisation window needed, per sea state — {}",
                 s.scenario
             ),
             ("sans-serif", 18),
@@ -67,6 +63,38 @@ where
     rail(&left, s, target, hmax)?;
     window(&middle, s, target, hmax)?;
     not_attempted(&right, s, hmax)
+}
+
+/// Whose carriages the rail is sized on: a landing's captured ones, a
+/// take-off's attempted ones.
+fn rail_noun(ops: &[&str]) -> &'static str {
+    if ops.len() > 1 {
+        "captured landings / attempted take-offs"
+    } else if ops == ["takeoff"] {
+        "attempted take-offs"
+    } else {
+        "captured landings"
+    }
+}
+
+/// The offset of a sea state's point from its Hs [m]: the sea states of
+/// `op` sharing that Hs, spread by Tp (shortest left) over ±0.2 m around it
+/// (a bin is 0.5 m wide in the default grid), so every sea state has a mark
+/// of its own.
+fn spread(s: &Summary, c: &ConditionSummary) -> f64 {
+    let same: Vec<f64> = s
+        .conditions
+        .iter()
+        .filter(|o| o.operation == c.operation && o.hs_m == c.hs_m)
+        .map(|o| o.tp_s)
+        .collect();
+    let rank = same.iter().filter(|&&t| t < c.tp_s).count() as f64;
+    let n = same.len() as f64;
+    if n < 2.0 {
+        0.0
+    } else {
+        0.4 * (rank / (n - 1.0) - 0.5)
+    }
 }
 
 /// The reference rail lengths drawn as lines [m]: the paper's L_l (L_t) and
@@ -107,8 +135,8 @@ fn references(s: &Summary) -> Vec<(f64, String, RGBColor)> {
     refs
 }
 
-/// The points (Hs [m], `pick`'s value) of the conditions of `op` that
-/// `pick` maps to a value.
+/// The points (Hs [m] spread by Tp, [`spread`]; `pick`'s value) of the
+/// conditions of `op` that `pick` maps to a value.
 fn points<'a>(
     s: &'a Summary,
     op: &'a str,
@@ -117,7 +145,7 @@ fn points<'a>(
     s.conditions
         .iter()
         .filter(move |c| c.operation == op)
-        .filter_map(move |c| pick(c).map(|y| (c.hs_m, y)))
+        .filter_map(move |c| pick(c).map(|y| (c.hs_m + spread(s, c), y)))
 }
 
 fn rail<DB: DrawingBackend>(
@@ -133,7 +161,8 @@ where
     let values: Vec<f64> = s
         .conditions
         .iter()
-        .filter_map(|c| c.sizing.rail_needed_m)
+        .flat_map(|c| [c.sizing.rail_needed_m, c.sizing.uncaptured_stop_max_m])
+        .flatten()
         .chain(refs.iter().map(|r| r.0))
         .collect();
     let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
@@ -147,8 +176,9 @@ where
     let mut ch = ChartBuilder::on(area)
         .caption(
             format!(
-                "rail on which {:.1} % of the attempted carriages stop",
-                100.0 * target
+                "rail on which {:.1} % of the carriages of the {} stop",
+                100.0 * target,
+                rail_noun(&operations(s))
             ),
             ("sans-serif", 14),
         )
@@ -158,7 +188,7 @@ where
         .build_cartesian_2d(0.0..hmax, lo..hi)
         .map_err(e)?;
     ch.configure_mesh()
-        .x_desc("significant wave height Hs [m]")
+        .x_desc("significant wave height Hs [m] (same Hs: spread by Tp, shortest left)")
         .y_desc("rail length needed [m]")
         .draw()
         .map_err(e)?;
@@ -180,11 +210,25 @@ where
         .map_err(e)?
         .label(format!("{op}: needed (one point per sea state)"))
         .legend(move |(x, y)| Circle::new((x + 10, y), 4, col.filled()));
-        let unreached: Vec<(f64, f64)> = points(s, op, |c| {
-            (c.sizing.rail_status() == SizingStatus::NotReached).then_some(top)
-        })
-        .collect();
+        let empty: Vec<(f64, f64)> = points(s, op, |c| c.sizing.uncaptured_stop_max_m).collect();
+        if !empty.is_empty() {
+            ch.draw_series(
+                empty
+                    .into_iter()
+                    .map(|p| Circle::new(p, 4, col.stroke_width(1))),
+            )
+            .map_err(e)?
+            .label(format!(
+                "{op}: farthest stop of an empty carriage (not captured; not in the rail)"
+            ))
+            .legend(move |(x, y)| Circle::new((x + 10, y), 4, col.stroke_width(1)));
+        }
+        let marks = |status: SizingStatus| -> Vec<(f64, f64)> {
+            points(s, op, |c| (c.sizing.rail_status() == status).then_some(top)).collect()
+        };
+        let unreached = marks(SizingStatus::NotReached);
         if !unreached.is_empty() {
+            let n = unreached.len();
             ch.draw_series(
                 unreached
                     .into_iter()
@@ -192,10 +236,21 @@ where
             )
             .map_err(e)?
             .label(format!(
-                "{op}: not reached (over {:.1} % without a stop)",
+                "{op}: not reached (over {:.1} % without a stop): {n} sea state(s)",
                 100.0 * (1.0 - target)
             ))
             .legend(|(x, y)| TriangleMarker::new((x + 10, y), 7, NOT_REACHED.stroke_width(2)));
+        }
+        let none = marks(SizingStatus::NoneCaptured);
+        if !none.is_empty() {
+            let n = none.len();
+            ch.draw_series(
+                none.into_iter()
+                    .map(|p| Cross::new(p, 6, NOT_REACHED.stroke_width(2))),
+            )
+            .map_err(e)?
+            .label(format!("{op}: no rail, none captured: {n} sea state(s)"))
+            .legend(|(x, y)| Cross::new((x + 10, y), 6, NOT_REACHED.stroke_width(2)));
         }
     }
     ch.configure_series_labels()
@@ -236,7 +291,7 @@ where
         .build_cartesian_2d(0.0..hmax, 0.0..wmax)
         .map_err(e)?;
     ch.configure_mesh()
-        .x_desc("significant wave height Hs [m]")
+        .x_desc("significant wave height Hs [m] (same Hs: spread by Tp, shortest left)")
         .y_desc("synchronisation window needed, from its opening [s]")
         .draw()
         .map_err(e)?;
@@ -266,7 +321,9 @@ where
                 .map(|p| TriangleMarker::new(p, 7, NOT_REACHED.stroke_width(2))),
         )
         .map_err(e)?
-        .label(format!("not reached within t_sync: {n} sea state(s)"))
+        .label(format!(
+            "not reached within t_sync: {n} sea state(s), one mark each"
+        ))
         .legend(|(x, y)| TriangleMarker::new((x + 10, y), 7, NOT_REACHED.stroke_width(2)));
     }
     ch.configure_series_labels()
@@ -298,7 +355,7 @@ where
         .build_cartesian_2d(0.0..hmax, 0.0..ymax)
         .map_err(e)?;
     ch.configure_mesh()
-        .x_desc("significant wave height Hs [m]")
+        .x_desc("significant wave height Hs [m] (same Hs: spread by Tp, shortest left)")
         .y_desc("share of the sea state's samples [%]")
         .draw()
         .map_err(e)?;
@@ -318,7 +375,9 @@ where
                 col.stroke_width(1),
             )))
             .map_err(e)?
-            .label(format!("{op}: occurrence-weighted {v:.2} % of the time"))
+            .label(format!(
+                "{op}: occurrence-weighted {v:.2} % of the simulated time"
+            ))
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(1)));
         }
     }
