@@ -612,6 +612,24 @@ fn campaign_and_merge_json_summaries() {
             .unwrap();
     assert_eq!(j["operability"], file);
     assert_eq!(j["conditions"].as_array().unwrap().len(), 2);
+    // the rail's n (the captured landings) and the empty carriages' stop are
+    // summary.json's (rv10 M1)
+    let sj: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(d.join("summary.json")).unwrap()).unwrap();
+    for (c, f) in j["conditions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(sj["conditions"].as_array().unwrap())
+    {
+        let captured = c["captured"].as_u64().unwrap();
+        assert!(captured <= c["attempted"].as_u64().unwrap(), "{c}");
+        assert_eq!(c["captured"], f["sizing"]["captured"]);
+        assert_eq!(
+            c["uncaptured_stop_max_m"],
+            f["sizing"]["uncaptured_stop_max_m"]
+        );
+    }
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("operability (landing)"), "{err}");
 

@@ -1041,7 +1041,7 @@ pub fn report(s: &Summary) -> String {
     if uncaptured_max.is_finite() {
         let _ = writeln!(
             o,
-            "  the carriages of the landings not captured (empty after a wave-off, or never launched) stop within {uncaptured_max:.2} m (the farthest over the sea states, sizing.csv `uncaptured_stop_max_m`, not part of the rail above); beyond that sea state's rail in {uncaptured_beyond} sea state(s)",
+            "  the carriages of the landings not captured (empty after a wave-off, or never launched) stop within {uncaptured_max:.2} m (the farthest over the sea states, sizing.csv `uncaptured_stop_max_m`, not part of the rail above); past the sea state's rail in {uncaptured_beyond} of the sea states with a rail",
         );
     }
     if landings > 0 {
@@ -1176,6 +1176,8 @@ pub fn json_summary(s: &Summary) -> serde_json::Value {
                 "not_attempted": c.sizing.not_attempted,
                 "not_attempted_fraction": c.sizing.not_attempted_fraction,
                 "rail_status": c.sizing.rail_status().name(),
+                "captured": c.sizing.captured,
+                "uncaptured_stop_max_m": c.sizing.uncaptured_stop_max_m,
                 "window_status": c.sizing.window_status().name(),
                 "validity_warnings": c.validity_warnings,
             })
