@@ -13,6 +13,9 @@ struct Synthetic {
     fail_on: Option<u64>,
 }
 
+/// The evaluator of every test (no model error).
+const SYN: Synthetic = Synthetic { fail_on: None };
+
 const CRIT: [&str; 3] = ["dx", "sink_rate", "stop_within_rail"];
 
 fn normal(seed: u64, k: u64) -> f64 {
@@ -154,9 +157,9 @@ fn shards_merged_equal_the_single_run() {
     }
     // a missing shard is refused
     let out = tmp("merged");
-    let e = campaign::merge(&dirs[..2], &out).unwrap_err();
+    let e = campaign::merge(&dirs[..2], &out, &SYN).unwrap_err();
     assert!(e.message.contains("shard 3/3 is missing"), "{e}");
-    let s = campaign::merge(&dirs, &out).unwrap();
+    let s = campaign::merge(&dirs, &out, &SYN).unwrap();
     assert_eq!(s.samples, 360);
     assert_eq!(results(&single), results(&out));
     // a shard of another campaign is refused
@@ -168,8 +171,12 @@ fn shards_merged_equal_the_single_run() {
             ..opts(&other)
         },
     );
-    let e =
-        campaign::merge(&[dirs[0].clone(), dirs[1].clone(), other], &tmp("merged2")).unwrap_err();
+    let e = campaign::merge(
+        &[dirs[0].clone(), dirs[1].clone(), other],
+        &tmp("merged2"),
+        &SYN,
+    )
+    .unwrap_err();
     assert!(e.message.contains("different campaign"), "{e}");
 }
 
@@ -279,7 +286,7 @@ fn an_unfinished_run_of_another_campaign_is_not_overwritten() {
     // a merge into it is refused as well
     let src = tmp("merge-src");
     run(&other, &opts(&src));
-    let e = campaign::merge(std::slice::from_ref(&src), &part).unwrap_err();
+    let e = campaign::merge(std::slice::from_ref(&src), &part, &SYN).unwrap_err();
     assert!(
         e.message.contains("unfinished run of another campaign") && e.message.contains("2 of 8"),
         "{e}"
@@ -641,7 +648,8 @@ fn chunks_without_campaign_json_are_refused_with_or_without_resume() {
 
 /// review rv10 M2: a row whose seed is not the one the campaign draws for
 /// its index (a chunk of another campaign copied in) is refused by the
-/// finalise (and so by a merge), naming the file, line and both seeds.
+/// finalise, naming the file, line and both seeds (and by a merge, which
+/// recomputes the chunk's first row).
 #[test]
 fn a_chunk_of_another_campaign_is_refused_by_its_seeds() {
     let a = tmp("seeds-a");
@@ -658,14 +666,15 @@ fn a_chunk_of_another_campaign_is_refused_by_its_seeds() {
     for want in [
         format!("{}:2: sample 150 has seed {found}", dir.chunk(3).display()),
         format!("(master seed 5) is {expected}"),
-        "another campaign".to_string(),
+        "a campaign with another master seed".to_string(),
         "remove it and run --resume to recompute it".to_string(),
     ] {
         assert!(e.message.contains(&want), "`{want}` not in: {e}");
     }
     let m = tmp("seeds-merged");
-    let e = campaign::merge(std::slice::from_ref(&b), &m).unwrap_err();
-    assert!(e.message.contains("has seed"), "{e}");
+    // a merge recomputes the chunk's first row before reading the rows
+    let e = campaign::merge(std::slice::from_ref(&b), &m, &SYN).unwrap_err();
+    assert!(e.message.contains("sample 150, column seed"), "{e}");
 }
 
 /// review rv10 L2 and L3: a directory that is not a campaign's (no
@@ -704,7 +713,7 @@ fn foreign_files_are_kept_and_oversized_chunks_refused() {
         "mine\n"
     );
     // a merge into the non-campaign directory is refused the same way
-    let e = campaign::merge(std::slice::from_ref(&c), &d).unwrap_err();
+    let e = campaign::merge(std::slice::from_ref(&c), &d, &SYN).unwrap_err();
     assert!(
         e.message.contains("no campaign.json but holds summary.csv"),
         "{e}"
@@ -747,4 +756,102 @@ fn foreign_files_are_kept_and_oversized_chunks_refused() {
     let fresh = tmp("foreign-fresh");
     run_other(&other_scen(), &opts(&fresh)).unwrap();
     assert_eq!(results(&c), results(&fresh));
+}
+
+/// Resume `d` with SCEN and return the error (it must be refused, exit 2).
+fn resume_refused(d: &Path) -> elektrail::cli::verdict::CliError {
+    let s = Scenario::parse(SCEN, "synthetic.toml").unwrap();
+    let o = Options {
+        resume: true,
+        ..opts(d)
+    };
+    let e = campaign::run(SCEN, &s, &SYN, &o).unwrap_err();
+    assert_eq!(e.exit, elektrail::cli::verdict::Exit::Usage, "{e}");
+    e
+}
+
+/// review rv11 N1: a chunk whose first row differs from what this build
+/// computes (here one digit of a margin edited, as an older model's row
+/// would differ) is refused on `--resume`, naming the chunk, the sample
+/// and the column, before anything in the directory is removed; the old
+/// code adopted it (exit 0).
+#[test]
+fn a_chunk_of_another_build_is_refused_on_resume() {
+    let d = tmp("other-build");
+    run(SCEN, &opts(&d));
+    let p = campaign::store::Dir(d.clone()).chunk(2);
+    let text = std::fs::read_to_string(&p).unwrap();
+    let mut lines: Vec<String> = text.lines().map(String::from).collect();
+    let mut cols: Vec<String> = lines[1].split(',').map(String::from).collect();
+    let last = cols.len() - 3; // margin_dx
+    let m = &mut cols[last];
+    let k = m.rfind(|ch: char| ch.is_ascii_digit()).unwrap();
+    let digit = m.as_bytes()[k] - b'0';
+    m.replace_range(k..k + 1, &((digit + 1) % 10).to_string());
+    lines[1] = cols.join(",");
+    std::fs::write(&p, lines.join("\n") + "\n").unwrap();
+    let before = results(&d);
+    let e = resume_refused(&d);
+    for want in [
+        p.display().to_string(),
+        "sample 100, column margin_dx".to_string(),
+        "another build or another campaign".to_string(),
+        format!("remove {}", d.display()),
+    ] {
+        assert!(e.message.contains(&want), "`{want}` not in: {e}");
+    }
+    assert_eq!(
+        results(&d),
+        before,
+        "the refused directory is left as it was"
+    );
+}
+
+/// review rv11 N2: a chunk of another scenario with the same master seed
+/// and chunk size (another wind; the seeds agree) is refused by `--resume`
+/// and by `merge`; the old code adopted it.
+#[test]
+fn a_chunk_of_another_campaign_with_the_same_seed_is_refused() {
+    let other = SCEN.replace("u10_m_s = 6.0", "u10_m_s = 7.0");
+    let a = tmp("same-seed-a");
+    run(&other, &opts(&a));
+    let b = tmp("same-seed-b");
+    run(SCEN, &opts(&b));
+    let db = campaign::store::Dir(b.clone());
+    std::fs::copy(campaign::store::Dir(a.clone()).chunk(1), db.chunk(1)).unwrap();
+    let e = resume_refused(&b);
+    let want = format!("{}: sample 50, column wind_u10_m_s", db.chunk(1).display());
+    assert!(e.message.contains(&want), "`{want}` not in: {e}");
+    let e = campaign::merge(std::slice::from_ref(&b), &tmp("same-seed-m"), &SYN).unwrap_err();
+    assert!(e.message.contains("column wind_u10_m_s"), "{e}");
+}
+
+/// A killed run (chunks and manifest.json gone, as after SIGKILL) resumed
+/// gives byte for byte the results of an uninterrupted run: the check of
+/// the chunks kept refuses none of this build's own.
+#[test]
+fn a_killed_run_resumes_byte_identically() {
+    let full = tmp("kill-full");
+    run(SCEN, &opts(&full));
+    let d = tmp("kill-part");
+    run(SCEN, &opts(&d));
+    for f in [
+        "manifest.json",
+        "summary.csv",
+        "chunks/00000002.csv",
+        "chunks/00000005.csv",
+    ] {
+        std::fs::remove_file(d.join(f)).unwrap();
+    }
+    let r = run(
+        SCEN,
+        &Options {
+            resume: true,
+            threads: Some(2),
+            ..opts(&d)
+        },
+    );
+    assert!(r.finished);
+    assert_eq!((r.resumed, r.computed), (260, 100));
+    assert_eq!(results(&full), results(&d));
 }

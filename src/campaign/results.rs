@@ -672,7 +672,10 @@ pub const BAD_CHUNK_HINT: &str = "remove it and run --resume to recompute it";
 /// at a time (each at most [`Dir::max_chunk_bytes`]), checking that each
 /// sample index appears exactly once and that each row's seed is the one
 /// the campaign draws for its index ([`sample_seed`](super::seed::sample_seed)`(master_seed, index)`:
-/// a row of another campaign is refused): each chunk's rows as written go
+/// a row of a campaign with another master seed is refused; a chunk of
+/// another build, or of a campaign with the same seed, is refused before,
+/// by `--resume` and `merge`, which recompute each chunk's first row,
+/// [`super::runner`]'s `check_chunk`): each chunk's rows as written go
 /// to `rows` (samples.csv's body), each parsed record to `record`. Returns
 /// the number of samples. A bad chunk's error names the file (and line)
 /// and ends with [`BAD_CHUNK_HINT`].
@@ -715,7 +718,7 @@ pub fn read_records(
             let seed = super::seed::sample_seed(master_seed, r.index);
             if r.seed != seed {
                 return Err(bad(format!(
-                    "{}: sample {} has seed {}, the campaign's (master seed {master_seed}) is {seed}: the row is of another campaign",
+                    "{}: sample {} has seed {}, the campaign's (master seed {master_seed}) is {seed}: the row is of a campaign with another master seed",
                     at(),
                     r.index,
                     r.seed

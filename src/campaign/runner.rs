@@ -1,6 +1,8 @@
 //! Running a campaign (or one shard of it): rayon over the pending chunks
 //! (and over the samples inside a chunk), a progress bar, chunk files
-//! written whole, resume, and the final results when every chunk is there.
+//! written whole, resume (the chunks present checked by recomputing their
+//! first rows, [`check_adopted`]), and the final results when every chunk
+//! is there.
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -198,6 +200,16 @@ fn earlier(dir: &Dir, old: &Meta) -> Earlier {
     }
 }
 
+/// The scenario recorded in a campaign's meta (its text and files).
+pub fn recorded_scenario(meta: &Meta) -> Result<Scenario, CliError> {
+    Scenario::parse_recorded(
+        &meta.scenario_toml,
+        "campaign.json scenario",
+        &meta.scenario_files,
+    )
+    .map_err(|e| CliError::usage(e.to_string()))
+}
+
 /// The scenario name in a campaign's meta (`?` when it does not parse).
 fn scenario_name(meta: &Meta) -> String {
     Scenario::parse_recorded(
@@ -313,8 +325,15 @@ fn note_replaced(dir: &Dir, old: &Meta, meta: &Meta) {
 /// or remove the directory"; a finished run is replaced (of another
 /// campaign, saying so). A directory without `campaign.json` that holds a
 /// campaign's files is refused ([`refuse_foreign`]), with or without
-/// `--resume`.
-fn prepare(dir: &Dir, meta: &Meta, resume: bool) -> Result<(), CliError> {
+/// `--resume`. On `--resume` of the same campaign, `check` (the check of the
+/// chunks present, [`check_adopted`]) runs before anything is removed, so a
+/// refused directory keeps its results.
+fn prepare(
+    dir: &Dir,
+    meta: &Meta,
+    resume: bool,
+    check: &dyn Fn() -> Result<(), CliError>,
+) -> Result<(), CliError> {
     make_out_dir(dir)?;
     match dir.read_meta()? {
         Some(old) if resume => {
@@ -324,6 +343,7 @@ fn prepare(dir: &Dir, meta: &Meta, resume: bool) -> Result<(), CliError> {
                     dir.0.display()
                 ).into());
             }
+            check()?;
             dir.clear(false)?;
         }
         Some(old) => {
@@ -340,6 +360,50 @@ fn prepare(dir: &Dir, meta: &Meta, resume: bool) -> Result<(), CliError> {
     write_atomic(&dir.meta(), json.as_bytes())
 }
 
+/// Evaluate sample `i` of `plan` with `eval` and format its row (no
+/// newline): the one code path that writes a chunk's rows and that
+/// [`check_adopted`] repeats. Adds the evaluator's CPU time [ns] and the
+/// sample to `n`.
+fn sample_row(
+    plan: &Plan,
+    eval: &dyn Evaluator,
+    i: u64,
+    criteria: &[String],
+    n: &Counters,
+) -> Result<String, CliError> {
+    let cond = plan.condition_of(i);
+    let s = plan.sample(i);
+    let t0 = super::cpu::thread_s();
+    let o = eval.evaluate(cond, &s);
+    n.landing_ns.fetch_add(
+        ((super::cpu::thread_s() - t0).max(0.0) * 1e9) as u64,
+        Ordering::Relaxed,
+    );
+    let o = o.map_err(|e| {
+        CliError::failed(format!(
+            "sample {i} (condition {}: {} Hs {} m Tp {} s, seed {}): {e}",
+            cond.id,
+            cond.operation.name(),
+            cond.hs_m,
+            cond.tp_s,
+            s.seed
+        ))
+    })?;
+    if o.margins.len() != criteria.len() {
+        return Err(format!(
+            "sample {i}: {} margins for {} criteria",
+            o.margins.len(),
+            criteria.len()
+        )
+        .into());
+    }
+    n.computed.fetch_add(1, Ordering::Relaxed);
+    if !eval.attempted(&o) {
+        n.not_attempted.fetch_add(1, Ordering::Relaxed);
+    }
+    Ok(Record::new(cond, &s, &o).to_line())
+}
+
 /// Compute one chunk's CSV text.
 fn compute_chunk(
     plan: &Plan,
@@ -353,38 +417,9 @@ fn compute_chunk(
         .chunk_range(c)
         .into_par_iter()
         .map(|i| {
-            let cond = plan.condition_of(i);
-            let s = plan.sample(i);
-            let t0 = super::cpu::thread_s();
-            let o = eval.evaluate(cond, &s);
-            n.landing_ns.fetch_add(
-                ((super::cpu::thread_s() - t0).max(0.0) * 1e9) as u64,
-                Ordering::Relaxed,
-            );
-            let o = o.map_err(|e| {
-                CliError::failed(format!(
-                    "sample {i} (condition {}: {} Hs {} m Tp {} s, seed {}): {e}",
-                    cond.id,
-                    cond.operation.name(),
-                    cond.hs_m,
-                    cond.tp_s,
-                    s.seed
-                ))
-            })?;
-            if o.margins.len() != criteria.len() {
-                return Err(format!(
-                    "sample {i}: {} margins for {} criteria",
-                    o.margins.len(),
-                    criteria.len()
-                )
-                .into());
-            }
+            let row = sample_row(plan, eval, i, criteria, n)?;
             bar.inc(1);
-            n.computed.fetch_add(1, Ordering::Relaxed);
-            if !eval.attempted(&o) {
-                n.not_attempted.fetch_add(1, Ordering::Relaxed);
-            }
-            Ok(Record::new(cond, &s, &o).to_line())
+            Ok(row)
         })
         .collect::<Result<_, CliError>>()?;
     let mut out = header(criteria);
@@ -394,6 +429,71 @@ fn compute_chunk(
         out.push('\n');
     }
     Ok(out)
+}
+
+/// Check chunk `c` of `meta` in `dir`, written by an earlier process,
+/// before it is adopted: its header must be the campaign's and its first
+/// row byte for byte the row this build's `eval` computes for that sample
+/// ([`sample_row`], one landing or take-off). A chunk of an older build
+/// (other physics, same `elektrail_version`) or of another campaign with
+/// the same master seed (another scenario's conditions or wind) is refused
+/// (exit 2), naming the chunk, the sample and the first differing column.
+/// Rows after the first are checked by the finalise only for their index
+/// and seed ([`super::results::read_records`]).
+fn check_chunk(
+    dir: &Dir,
+    meta: &Meta,
+    plan: &Plan,
+    eval: &dyn Evaluator,
+    c: u64,
+) -> Result<(), CliError> {
+    let p = dir.chunk(c);
+    let refuse = |what: String| {
+        CliError::usage(format!(
+            "{}: {what}: computed by another build or another campaign: remove {} (or that chunk) and run again",
+            p.display(),
+            dir.0.display()
+        ))
+    };
+    let text = dir.read_chunk(meta, c).map_err(CliError::usage)?;
+    let head = header(&meta.criteria);
+    let mut lines = text.lines();
+    if lines.next() != Some(head.as_str()) {
+        return Err(refuse("header differs from the campaign's".into()));
+    }
+    let i = plan.chunk_range(c).start;
+    let stored = lines.next().unwrap_or("");
+    let computed = sample_row(plan, eval, i, &meta.criteria, &Counters::default())?;
+    if stored == computed {
+        return Ok(());
+    }
+    let (a, b): (Vec<&str>, Vec<&str>) =
+        (stored.split(',').collect(), computed.split(',').collect());
+    let k = (0..a.len().max(b.len()))
+        .find(|&k| a.get(k) != b.get(k))
+        .unwrap_or(0);
+    let col = head.split(',').nth(k).unwrap_or("(extra column)");
+    Err(refuse(format!(
+        "sample {i}, column {col}: stored `{}`, this build computes `{}`",
+        a.get(k).unwrap_or(&""),
+        b.get(k).unwrap_or(&"")
+    )))
+}
+
+/// [`check_chunk`] for each of `chunks`, chunk `c` in the directory
+/// `dir_of(c)` (in parallel; the error of the first bad chunk in `chunks`).
+fn check_adopted(
+    dir_of: impl Fn(u64) -> Dir + Sync,
+    meta: &Meta,
+    plan: &Plan,
+    eval: &dyn Evaluator,
+    chunks: &[u64],
+) -> Result<(), CliError> {
+    let res: Vec<Result<(), CliError>> = chunks
+        .par_iter()
+        .map(|&c| check_chunk(&dir_of(c), meta, plan, eval, c))
+        .collect();
+    res.into_iter().collect()
 }
 
 /// Run (a shard of) the campaign of `scenario` (its text `text`) with `eval`.
@@ -423,10 +523,27 @@ pub fn run(
         } else {
             dir.shard_done(opts.shard.k, opts.shard.n).is_file()
         };
-    prepare(&dir, &meta, opts.resume)?;
+    let pool = opts
+        .threads
+        .map(|n| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| CliError::from(format!("--threads {n}: {e}")))
+        })
+        .transpose()?;
+    let in_pool = |f: &(dyn Fn() -> Result<(), CliError> + Sync)| match &pool {
+        None => f(),
+        Some(p) => p.install(f),
+    };
     let mine: Vec<u64> = (0..plan.n_chunks())
         .filter(|&c| opts.shard.owns(c))
         .collect();
+    // chunks of an earlier process (--resume): their first rows recomputed
+    let present: Vec<u64> = mine.iter().copied().filter(|&c| dir.has_chunk(c)).collect();
+    prepare(&dir, &meta, opts.resume, &|| {
+        in_pool(&|| check_adopted(|_| Dir(dir.0.clone()), &meta, &plan, eval, &present))
+    })?;
     let shard_samples: u64 = mine
         .iter()
         .map(|&c| plan.chunk_range(c).end - plan.chunk_range(c).start)
@@ -471,14 +588,7 @@ pub fn run(
             write_atomic(&dir.chunk(c), csv.as_bytes())
         })
     };
-    let res = match opts.threads {
-        None => work(),
-        Some(n) => rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build()
-            .map_err(|e| format!("--threads {n}: {e}"))?
-            .install(work),
-    };
+    let res = in_pool(&work);
     bar.finish_and_clear();
     res?;
     let shard_complete = mine.iter().all(|&c| dir.has_chunk(c));
@@ -512,9 +622,16 @@ pub fn run(
 }
 
 /// Merge the shard directories `dirs` into `out`: check they are the shards
-/// 1..N of one campaign, each complete, then write exactly the directory a
-/// single run would have written.
-pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<super::results::Summary, CliError> {
+/// 1..N of one campaign, each complete, and that the first row of every
+/// chunk is the one `eval` (this build's evaluator of the recorded
+/// scenario, built by `elektrail merge` from the first shard's
+/// `campaign.json`) computes ([`check_chunk`]), then write
+/// exactly the directory a single run would have written.
+pub fn merge(
+    dirs: &[PathBuf],
+    out: &Path,
+    eval: &dyn Evaluator,
+) -> Result<super::results::Summary, CliError> {
     if dirs.is_empty() {
         return Err("merge: give at least one shard directory".into());
     }
@@ -577,6 +694,30 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<super::results::Summary, Cl
         shard_n: 1,
         ..metas[0].clone()
     };
+    let scenario = recorded_scenario(&meta)?;
+    let plan = Plan::new(&scenario);
+    if (
+        eval.criteria(),
+        eval.rail_criterion(),
+        eval.fixed_ground_stop_m(),
+    ) != (
+        meta.criteria.clone(),
+        meta.rail_criterion.clone(),
+        meta.fixed_ground_stop_m,
+    ) {
+        return Err(CliError::usage(format!(
+            "merge: {}: its criteria differ from this build's: computed by another build; run the campaign again with this one",
+            dirs[0].display()
+        )));
+    }
+    let all: Vec<u64> = (0..meta.n_chunks).collect();
+    check_adopted(
+        |c| Dir(by_k[(c % n) as usize].unwrap().clone()),
+        &meta,
+        &plan,
+        eval,
+        &all,
+    )?;
     let od = Dir(out.to_path_buf());
     make_out_dir(&od)?;
     // an unfinished run of another campaign there is not overwritten; one of

@@ -31,7 +31,19 @@ pub fn run(a: &MergeArgs) -> Result<Verdict, CliError> {
         output::claim_stdout("--json")?;
     }
     let t0 = std::time::Instant::now();
-    let s = campaign::merge(&a.dirs, &a.out)?;
+    // this build's evaluator of the recorded scenario: merge recomputes the
+    // first row of every chunk with it (chunks of another build are refused)
+    let meta = campaign::store::Dir(a.dirs[0].clone())
+        .read_meta()?
+        .ok_or_else(|| {
+            format!(
+                "merge: {} holds no campaign (no campaign.json)",
+                a.dirs[0].display()
+            )
+        })?;
+    let scenario = campaign::runner::recorded_scenario(&meta)?;
+    let eval = campaign::offshore::OffshoreEvaluator::new(&scenario)?;
+    let s = campaign::merge(&a.dirs, &a.out, &eval)?;
     say!(
         "merged {} shard directories: {} samples of `{}`",
         a.dirs.len(),
