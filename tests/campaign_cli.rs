@@ -955,3 +955,54 @@ fn replacing_another_finished_campaign_is_said_and_merge_takes_quiet() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(results(&m), results(&d));
 }
+
+/// Change the last digit of column `col` in the first row of `chunk`.
+fn tamper_first_row(chunk: &Path, col: usize) {
+    let text = std::fs::read_to_string(chunk).unwrap();
+    let mut lines: Vec<String> = text.lines().map(String::from).collect();
+    let mut cols: Vec<String> = lines[1].split(',').map(String::from).collect();
+    let f = &mut cols[col];
+    let k = f.rfind(|c: char| c.is_ascii_digit()).unwrap();
+    let d = (f.as_bytes()[k] - b'0' + 1) % 10;
+    f.replace_range(k..k + 1, &d.to_string());
+    lines[1] = cols.join(",");
+    std::fs::write(chunk, lines.join("\n") + "\n").unwrap();
+}
+
+/// review rv11 N1 through the program (the offshore evaluator): a shard
+/// chunk whose first row is not what this build computes is refused by
+/// `merge` and by `campaign --resume` (exit 2, naming chunk, sample and
+/// column); untouched shards merge as before.
+#[test]
+fn merge_and_resume_refuse_a_chunk_this_build_does_not_compute() {
+    let shards: Vec<PathBuf> = (1..=2).map(|k| tmp(&format!("chk{k}"))).collect();
+    for (k, d) in shards.iter().enumerate() {
+        campaign(d, &["--shard", &format!("{}/2", k + 1)]);
+    }
+    let chunk = shards[1].join("chunks/00000001.csv");
+    tamper_first_row(&chunk, 13); // stop_x_m
+    let o = bin()
+        .arg("merge")
+        .args(&shards)
+        .arg("--out")
+        .arg(tmp("chk-m"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    let want = format!("{}: sample ", chunk.display());
+    assert!(
+        err.contains(&want) && err.contains("column stop_x_m"),
+        "{err}"
+    );
+    let o = bin()
+        .args([
+            "campaign", TINY, "--quiet", "--resume", "--shard", "2/2", "--out",
+        ])
+        .arg(&shards[1])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("another build or another campaign"), "{err}");
+}
