@@ -1,7 +1,7 @@
 //! Running a campaign (or one shard of it): rayon over the pending chunks
 //! (and over the samples inside a chunk), a progress bar, chunk files
 //! written whole, resume (the chunks present checked by recomputing their
-//! first rows, [`check_adopted`]), and the final results when every chunk
+//! first rows, `check_adopted`), and the final results when every chunk
 //! is there.
 
 use std::path::{Path, PathBuf};
@@ -625,7 +625,7 @@ pub fn run(
 /// 1..N of one campaign, each complete, and that the first row of every
 /// chunk is the one `eval` (this build's evaluator of the recorded
 /// scenario, built by `elektrail merge` from the first shard's
-/// `campaign.json`) computes ([`check_chunk`]), then write
+/// `campaign.json`) computes (`check_chunk`), then write
 /// exactly the directory a single run would have written.
 pub fn merge(
     dirs: &[PathBuf],
