@@ -253,6 +253,18 @@ pub struct Summary {
     pub t_sync_s: f64,
 }
 
+impl Summary {
+    /// The sizing's target success probability (the scenario's
+    /// `target_success`, as each condition's sizing records it; 0.99 for a
+    /// summary without conditions).
+    pub fn target_success(&self) -> f64 {
+        self.conditions
+            .first()
+            .map(|c| c.sizing.target_success)
+            .unwrap_or(0.99)
+    }
+}
+
 fn sizing(recs: &[&Record], target: f64, takeoff: bool) -> Sizing {
     let n = recs.len();
     let mut not_attempted: BTreeMap<String, u64> = BTreeMap::new();
@@ -941,11 +953,7 @@ pub fn report(s: &Summary) -> String {
             .count()
     };
     let landings = count("landing", &|_| true);
-    let target = s
-        .conditions
-        .first()
-        .map(|c| c.sizing.target_success)
-        .unwrap_or(0.99);
+    let target = s.target_success();
     let with_not_attempted = s
         .conditions
         .iter()

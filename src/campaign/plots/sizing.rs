@@ -42,11 +42,7 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &Summary) -> R
 where
     DB::ErrorType: 'static,
 {
-    let target = s
-        .conditions
-        .first()
-        .map(|c| c.sizing.target_success)
-        .unwrap_or(0.99);
+    let target = s.target_success();
     let root = root
         .titled(
             &format!(
@@ -253,12 +249,7 @@ where
             .legend(|(x, y)| Cross::new((x + 10, y), 6, NOT_REACHED.stroke_width(2)));
         }
     }
-    ch.configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
-        .map_err(e)
+    legend(&mut ch)
 }
 
 fn window<DB: DrawingBackend>(
@@ -326,12 +317,7 @@ where
         ))
         .legend(|(x, y)| TriangleMarker::new((x + 10, y), 7, NOT_REACHED.stroke_width(2)));
     }
-    ch.configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
-        .map_err(e)
+    legend(&mut ch)
 }
 
 fn not_attempted<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, s: &Summary, hmax: f64) -> Res
@@ -381,6 +367,16 @@ where
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(1)));
         }
     }
+    legend(&mut ch)
+}
+
+/// A panel's legend: upper left, on a translucent white box with a border.
+fn legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate>(
+    ch: &mut ChartContext<'a, DB, CT>,
+) -> Res
+where
+    DB::ErrorType: 'static,
+{
     ch.configure_series_labels()
         .position(SeriesLabelPosition::UpperLeft)
         .background_style(WHITE.mix(0.85))
